@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Tumble needs, only those missing. Idempotent.
+set -euo pipefail
+PKGS=(build-essential cmake pkg-config
+      libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev
+      libosmesa6-dev libpng-dev libgtest-dev libgmock-dev
+      libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+      libcairo2-dev)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "install-deps: installing ${missing[*]}" >&2
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "install-deps: all packages present" >&2
+fi

@@ -1,0 +1,13 @@
+# One GoogleTest program per library, mirroring the source folders.
+foreach(module contact engine scenes render analysis)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(_src)
+    add_executable(test_${module} ${_src})
+    target_link_libraries(test_${module} PRIVATE tumble_${module} GTest::gtest_main GTest::gmock)
+    target_compile_definitions(test_${module} PRIVATE
+      TUMBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TUMBLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+  endif()
+endforeach()
+# The test programs for the CLI call the real binary.
+target_link_libraries(test_engine PRIVATE tumble_bullet)
