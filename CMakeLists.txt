@@ -40,6 +40,22 @@ target_link_libraries(tumble_bullet INTERFACE ${BULLET_COLLISION64} ${BULLET_LIN
 
 add_compile_definitions(TUMBLE_VERSION="${PROJECT_VERSION}")
 
+# A module is a static library of its folder's .cpp files (an INTERFACE library while it has
+# none). After tumble_module, TUMBLE_PUBLIC / TUMBLE_PRIVATE hold the right link keywords.
+macro(tumble_module name sources)
+  if("${sources}" STREQUAL "")
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    set(TUMBLE_PUBLIC INTERFACE)
+    set(TUMBLE_PRIVATE INTERFACE)
+  else()
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    set(TUMBLE_PUBLIC PUBLIC)
+    set(TUMBLE_PRIVATE PRIVATE)
+  endif()
+endmacro()
+
 add_subdirectory(contact)
 add_subdirectory(engine)
 add_subdirectory(scenes)

@@ -1,5 +1,4 @@
 # Scene files -> settings, bead insertion, assimp meshes, snapshot files.
 file(GLOB TUMBLE_SCENES_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(tumble_scenes STATIC ${TUMBLE_SCENES_SRC})
-target_include_directories(tumble_scenes PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tumble_scenes PUBLIC tumble_engine PRIVATE assimp::assimp yaml-cpp)
+tumble_module(tumble_scenes "${TUMBLE_SCENES_SRC}")
+target_link_libraries(tumble_scenes ${TUMBLE_PUBLIC} tumble_engine ${TUMBLE_PRIVATE} assimp::assimp yaml-cpp)

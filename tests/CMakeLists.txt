@@ -6,8 +6,12 @@ foreach(module contact engine scenes render analysis)
     target_link_libraries(test_${module} PRIVATE tumble_${module} GTest::gtest_main GTest::gmock)
     target_compile_definitions(test_${module} PRIVATE
       TUMBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TUMBLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    if(module STREQUAL "engine")
+      # The contact-finding tests compare the Bullet adapter's internals with brute force.
+      target_link_libraries(test_engine PRIVATE tumble_bullet)
+    endif()
+    add_dependencies(test_${module} tumble)   # some tests drive the real program
+    target_compile_definitions(test_${module} PRIVATE TUMBLE_BINARY="$<TARGET_FILE:tumble>")
     gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
   endif()
 endforeach()
-# The test programs for the CLI call the real binary.
-target_link_libraries(test_engine PRIVATE tumble_bullet)
