@@ -1,0 +1,32 @@
+#pragma once
+// What a contact law sees of one contact at one instant. Bodies 1 and 2; body 1 is always a
+// bead, body 2 a bead or a wall.
+#include <Eigen/Core>
+
+namespace tumble {
+
+struct ContactGeometry {
+  Eigen::Vector3d normal;   // unit, points from body 2 towards body 1
+  double overlap = 0;       // delta_n, m, > 0 when touching
+  double arm1 = 0;          // distance from the centre of body 1 to the contact point, m
+  double arm2 = 0;          // same for body 2 (a bead), m; 0 for a wall
+};
+
+struct RelativeMotion {
+  Eigen::Vector3d velocity;  // velocity of body 1's contact point minus body 2's, m/s
+  Eigen::Vector3d spin;      // w1 - w2, rad/s
+};
+
+// Per-contact constants: effective properties (CONTACT.md) and pair-table values.
+struct ContactConstants {
+  double youngs_star = 0;       // E*, Pa
+  double shear_star = 0;        // G*, Pa
+  double radius_star = 0;       // R*, m
+  double mass_star = 0;         // m*, kg
+  double inertia_star = 0;      // effective moment of inertia, I1 I2 / (I1 + I2), kg m^2
+  double beta = 0;              // damping factor from restitution, 1
+  double sliding_friction = 0;  // mu_s, 1
+  double rolling_friction = 0;  // mu_r, 1
+};
+
+}  // namespace tumble

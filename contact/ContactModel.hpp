@@ -1,0 +1,79 @@
+#pragma once
+// The contact model: a fixed pipeline of slots (STYLE.md)
+//   normal (Hertz) -> damping (viscoelastic) -> cohesion -> tangential (Mindlin + Coulomb)
+//   -> rolling resistance.
+// A slot that is not used holds its "No..." alternative. evaluate_contact is a pure function
+// of its inputs and the contact's history; the engine owns the history.
+#include "contact/Cohesion.hpp"
+#include "contact/ContactGeometry.hpp"
+#include "contact/HertzNormal.hpp"
+#include "contact/MindlinTangential.hpp"
+#include "contact/RollingResistance.hpp"
+#include "contact/ViscoelasticDamping.hpp"
+
+#include <variant>
+
+namespace tumble {
+
+struct ContactModel {
+  RollingResistanceLaw rolling = ConstantDirectionalTorque{};
+  CohesionLaw cohesion = NoCohesion{};
+  // Clamp the total normal force at >= 0. Off by default: clamping biases restitution
+  // upwards (0.3 -> 0.397 for CA beads, CONTACT.md).
+  bool clamp_normal_force = false;
+};
+
+// History the engine keeps per contact while it lasts.
+struct ContactHistory {
+  Eigen::Vector3d tangential_spring = Eigen::Vector3d::Zero();  // xi, m
+  Eigen::Vector3d rolling_spring = Eigen::Vector3d::Zero();     // EPSD torque, N m
+};
+
+struct ContactForces {
+  Eigen::Vector3d force_on_1;   // N (body 2 gets the opposite)
+  Eigen::Vector3d torque_on_1;  // N m about the centre of body 1
+  Eigen::Vector3d torque_on_2;  // N m about the centre of body 2
+  double normal_force = 0;      // N, total along +normal
+  bool sliding = false;
+};
+
+struct BodyInertia {
+  double inv_inertia_1 = 0;  // 1/(kg m^2)
+  double inv_inertia_2 = 0;  // 0 for a wall
+};
+
+inline ContactForces evaluate_contact(const ContactModel& model, const ContactConstants& c,
+                                      const ContactGeometry& g, const RelativeMotion& m,
+                                      const BodyInertia& inertia, double dt,
+                                      ContactHistory& history) {
+  const Eigen::Vector3d& n = g.normal;
+  // Normal slot and damping slot.
+  const HertzNormal hertz = hertz_normal(c, g.overlap);
+  const double v_n = m.velocity.dot(n);  // < 0 when approaching
+  double f_n = hertz.force + viscoelastic_damping_coefficient(c.beta, hertz.stiffness, c.mass_star) * v_n;
+  // Cohesion slot.
+  f_n += std::visit([&](const auto& law) { return cohesion_force(law, c, g.overlap); }, model.cohesion);
+  if (model.clamp_normal_force && f_n < 0) f_n = 0;
+  // Tangential slot.
+  const Eigen::Vector3d v_t = m.velocity - v_n * n;
+  const MindlinTangential t =
+      mindlin_tangential(c, g.overlap, f_n, n, v_t, dt, history.tangential_spring);
+  history.tangential_spring = t.spring;
+  // Rolling slot.
+  const RollingInput rin{c, g, m, f_n, hertz.stiffness, inertia.inv_inertia_1,
+                         inertia.inv_inertia_2, dt, history.rolling_spring};
+  const RollingTorque r = std::visit([&](const auto& law) { return rolling_torque(law, rin); }, model.rolling);
+  history.rolling_spring = r.spring;
+
+  ContactForces out;
+  out.force_on_1 = f_n * n + t.force;
+  const Eigen::Vector3d n_x_ft = n.cross(t.force);
+  // The tangential force acts at the contact point: -arm1 n from centre 1, +arm2 n from centre 2.
+  out.torque_on_1 = -g.arm1 * n_x_ft + r.on_1;
+  out.torque_on_2 = -g.arm2 * n_x_ft + r.on_2;
+  out.normal_force = f_n;
+  out.sliding = t.sliding;
+  return out;
+}
+
+}  // namespace tumble

@@ -1,0 +1,50 @@
+#pragma once
+// Mindlin no-slip tangential spring with history and the Coulomb limit (CONTACT.md):
+//   S_t = 8 G* sqrt(R* delta),  F_t = -S_t xi + 2 sqrt(5/6) beta sqrt(S_t m*) v_t,
+//   |F_t| <= mu_s F_n; on slip, xi is scaled back so that |S_t xi| = mu_s F_n.
+// The spring xi (m) is first rotated into the current tangent plane (normal part projected
+// out, length kept), then advanced by v_t dt.
+#include "contact/ContactGeometry.hpp"
+#include "contact/ViscoelasticDamping.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tumble {
+
+struct MindlinTangential {
+  Eigen::Vector3d force;   // N, on body 1, in the tangent plane
+  Eigen::Vector3d spring;  // xi after this step, m
+  bool sliding = false;    // the Coulomb limit was reached
+};
+
+inline Eigen::Vector3d rotate_into_plane(const Eigen::Vector3d& v, const Eigen::Vector3d& n) {
+  const double len2 = v.squaredNorm();
+  if (len2 == 0) return v;
+  Eigen::Vector3d p = v - v.dot(n) * n;
+  const double p2 = p.squaredNorm();
+  if (p2 == 0) return Eigen::Vector3d::Zero();
+  return p * std::sqrt(len2 / p2);
+}
+
+// normal_force: the total normal force (elastic + damping) used for the Coulomb limit; a
+// negative value (the unclamped damping pulling near the end of a contact) allows no friction.
+inline MindlinTangential mindlin_tangential(const ContactConstants& c, double overlap,
+                                            double normal_force, const Eigen::Vector3d& n,
+                                            const Eigen::Vector3d& v_t, double dt,
+                                            const Eigen::Vector3d& spring_before) {
+  const double s_t = 8.0 * c.shear_star * std::sqrt(c.radius_star * overlap);
+  Eigen::Vector3d xi = rotate_into_plane(spring_before, n) + v_t * dt;
+  Eigen::Vector3d f = -s_t * xi + viscoelastic_damping_coefficient(c.beta, s_t, c.mass_star) * v_t;
+  const double limit = c.sliding_friction * std::max(normal_force, 0.0);
+  const double f2 = f.squaredNorm();
+  bool sliding = false;
+  if (f2 > limit * limit) {
+    sliding = true;
+    f = f2 > 0 ? Eigen::Vector3d(f * (limit / std::sqrt(f2))) : Eigen::Vector3d::Zero();
+    xi = -f / s_t;
+  }
+  return {f, xi, sliding};
+}
+
+}  // namespace tumble

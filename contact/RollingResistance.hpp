@@ -1,0 +1,98 @@
+#pragma once
+// Rolling resistance laws (CONTACT.md "Rolling resistance"). One slot, three alternatives.
+#include "contact/ContactGeometry.hpp"
+#include "contact/MindlinTangential.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+namespace tumble {
+
+struct NoRollingResistance {};
+
+// EDEM's default ('type A'): tau_i = -mu_r F_n R_i w_rel/|w_rel|, R_i the arm of body i.
+// clamp: the torque is scaled down so that it cannot reverse the relative spin within one
+// step (the law's jitter near w = 0).
+struct ConstantDirectionalTorque {
+  bool clamp = true;
+};
+
+// Elastic-plastic spring-dashpot ('type C', Ai et al. 2011, Powder Technol. 206:269):
+//   k_r = 2.25 S_n mu_r^2 R*^2, M_k += -k_r w_r dt, |M_k| <= mu_r R* F_n,
+//   M_d = -eta 2 sqrt(I_r k_r) w_r while below the limit; w_r the rolling part of w_rel.
+struct ElasticPlasticSpringDashpot {
+  double viscous_damping_ratio = 0.3;  // eta_r, 1
+};
+
+using RollingResistanceLaw =
+    std::variant<NoRollingResistance, ConstantDirectionalTorque, ElasticPlasticSpringDashpot>;
+
+struct RollingTorque {
+  Eigen::Vector3d on_1 = Eigen::Vector3d::Zero();  // N m, about the centre of body 1
+  Eigen::Vector3d on_2 = Eigen::Vector3d::Zero();  // N m, about the centre of body 2
+  Eigen::Vector3d spring = Eigen::Vector3d::Zero();  // EPSD spring torque after the step
+};
+
+struct RollingInput {
+  const ContactConstants& c;
+  const ContactGeometry& g;
+  const RelativeMotion& m;
+  double normal_force;     // N, total; negative counts as zero
+  double normal_stiffness; // S_n, N/m
+  double inv_inertia_1;    // 1/I1, 1/(kg m^2); 0 for a locked or kinematic body
+  double inv_inertia_2;
+  double dt;               // s
+  Eigen::Vector3d spring_before;  // EPSD history, N m
+};
+
+inline RollingTorque rolling_torque(const NoRollingResistance&, const RollingInput&) { return {}; }
+
+inline RollingTorque rolling_torque(const ConstantDirectionalTorque& law, const RollingInput& in) {
+  RollingTorque out;
+  const double w = in.m.spin.norm();
+  const double fn = std::max(in.normal_force, 0.0);
+  if (w == 0 || fn == 0) return out;
+  const Eigen::Vector3d dir = in.m.spin / w;
+  double m1 = in.c.rolling_friction * fn * in.g.arm1;
+  double m2 = in.c.rolling_friction * fn * in.g.arm2;
+  if (law.clamp) {
+    const double dw = in.dt * (m1 * in.inv_inertia_1 + m2 * in.inv_inertia_2);
+    if (dw > w) {
+      const double s = w / dw;
+      m1 *= s;
+      m2 *= s;
+    }
+  }
+  out.on_1 = -m1 * dir;
+  out.on_2 = m2 * dir;
+  return out;
+}
+
+inline RollingTorque rolling_torque(const ElasticPlasticSpringDashpot& law, const RollingInput& in) {
+  RollingTorque out;
+  const Eigen::Vector3d& n = in.g.normal;
+  const Eigen::Vector3d w_r = in.m.spin - in.m.spin.dot(n) * n;
+  const double r = in.c.radius_star;
+  const double k_r = 2.25 * in.normal_stiffness * in.c.rolling_friction * in.c.rolling_friction * r * r;
+  Eigen::Vector3d spring = rotate_into_plane(in.spring_before, n) - k_r * w_r * in.dt;
+  const double limit = in.c.rolling_friction * r * std::max(in.normal_force, 0.0);
+  const double s2 = spring.squaredNorm();
+  Eigen::Vector3d total = spring;
+  if (s2 > limit * limit) {
+    spring = s2 > 0 ? Eigen::Vector3d(spring * (limit / std::sqrt(s2))) : Eigen::Vector3d::Zero();
+    total = spring;
+  } else {
+    const double inv_sum = in.inv_inertia_1 + in.inv_inertia_2;
+    if (inv_sum > 0) {
+      const double i_r = 1.0 / inv_sum;
+      total -= law.viscous_damping_ratio * 2.0 * std::sqrt(i_r * k_r) * w_r;
+    }
+  }
+  out.on_1 = total;
+  out.on_2 = -total;
+  out.spring = spring;
+  return out;
+}
+
+}  // namespace tumble

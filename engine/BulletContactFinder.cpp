@@ -1,0 +1,352 @@
+#include "engine/BulletContactFinder.hpp"
+
+#include "contact/TriangleGeometry.hpp"
+
+#include <btBulletCollisionCommon.h>
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+static_assert(sizeof(btScalar) == 8,
+              "Tumble needs Bullet in double precision (pkg-config bullet-float64 and "
+              "BT_USE_DOUBLE_PRECISION); mixing precisions corrupts memory silently");
+
+namespace tumble {
+
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+// Collision filter groups: beads collide with beads and walls, walls only with beads.
+constexpr int kBeadGroup = 1;
+constexpr int kWallGroup = 2;
+
+struct ProxyTag {
+  bool wall = false;
+  int index = 0;
+};
+
+struct Wall {
+  WallShape shape;
+  TriangleMesh mesh;                       // our own double copy (features, closest points)
+  std::vector<int> index_storage;          // for btTriangleIndexVertexArray
+  std::vector<double> vertex_storage;
+  std::unique_ptr<btTriangleIndexVertexArray> mesh_interface;
+  std::unique_ptr<btCollisionShape> shape_bt;
+  btBroadphaseProxy* proxy = nullptr;
+  ProxyTag tag;
+  Eigen::Isometry3d body_to_world = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d world_to_body = Eigen::Isometry3d::Identity();
+  double reach = 0;
+};
+
+// Feature key of a closest point: a face (triangle), an edge (two vertex ids) or a vertex.
+struct FeatureKey {
+  int kind;  // 0 face, 1 edge, 2 vertex
+  int a, b;
+  bool operator==(const FeatureKey& o) const { return kind == o.kind && a == o.a && b == o.b; }
+};
+
+struct TriangleHit {
+  FeatureKey key;
+  int triangle;
+  Eigen::Vector3d point;  // body frame
+  double distance2;
+};
+
+FeatureKey feature_key(TriangleFeature f, int tri, const std::array<int, 3>& v) {
+  switch (f) {
+    case TriangleFeature::Face: return {0, tri, -1};
+    case TriangleFeature::Edge01: return {1, std::min(v[0], v[1]), std::max(v[0], v[1])};
+    case TriangleFeature::Edge12: return {1, std::min(v[1], v[2]), std::max(v[1], v[2])};
+    case TriangleFeature::Edge20: return {1, std::min(v[2], v[0]), std::max(v[2], v[0])};
+    case TriangleFeature::Vertex0: return {2, v[0], -1};
+    case TriangleFeature::Vertex1: return {2, v[1], -1};
+    case TriangleFeature::Vertex2: return {2, v[2], -1};
+  }
+  return {0, tri, -1};
+}
+
+// Collects the triangles near a sphere centre (body frame). Small fixed buffer: a bead
+// touches few triangles (128 at the centre of a fan, all one vertex feature).
+class NearTriangles : public btTriangleCallback {
+ public:
+  NearTriangles(const TriangleMesh& mesh, const Eigen::Vector3d& p, double reach)
+      : mesh_(mesh), p_(p), reach2_(reach * reach) {}
+  void processTriangle(btVector3*, int, int tri) override {
+    const auto& t = mesh_.triangles[tri];
+    const ClosestPoint cp = closest_point_on_triangle(p_, mesh_.vertices[t[0]], mesh_.vertices[t[1]],
+                                                      mesh_.vertices[t[2]]);
+    const double d2 = (p_ - cp.point).squaredNorm();
+    if (d2 >= reach2_) return;
+    const FeatureKey key = feature_key(cp.feature, tri, t);
+    for (int k = 0; k < count; ++k)
+      if (hits[k].key == key) return;  // the same edge or vertex seen from another triangle
+    if (count < kCap) hits[count++] = {key, tri, cp.point, d2};
+    else overflow = true;
+  }
+  static constexpr int kCap = 32;
+  TriangleHit hits[kCap];
+  int count = 0;
+  bool overflow = false;
+
+ private:
+  const TriangleMesh& mesh_;
+  Eigen::Vector3d p_;
+  double reach2_;
+};
+
+bool triangle_has_vertex(const std::array<int, 3>& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
+bool triangle_has_edge(const std::array<int, 3>& t, int a, int b) {
+  return triangle_has_vertex(t, a) && triangle_has_vertex(t, b);
+}
+
+struct GjkResult : public btDiscreteCollisionDetectorInterface::Result {
+  void setShapeIdentifiersA(int, int) override {}
+  void setShapeIdentifiersB(int, int) override {}
+  void addContactPoint(const btVector3& normal_on_b, const btVector3& point_on_b, btScalar depth) override {
+    normal = normal_on_b;
+    point = point_on_b;
+    distance = depth;
+    has = true;
+  }
+  btVector3 normal{0, 0, 0};
+  btVector3 point{0, 0, 0};
+  btScalar distance = 0;
+  bool has = false;
+};
+
+}  // namespace
+
+struct BulletContactFinder::Impl {
+  ContactFinderSettings settings;
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  std::vector<std::unique_ptr<Wall>> walls;
+  std::vector<btBroadphaseProxy*> bead_proxies;
+  std::vector<ProxyTag> bead_tags;
+  double cos_merge = 1;
+
+  ~Impl() {
+    for (auto* p : bead_proxies) broadphase.destroyProxy(p, &dispatcher);
+    for (auto& w : walls)
+      if (w->proxy) broadphase.destroyProxy(w->proxy, &dispatcher);
+  }
+
+  void wall_aabb(const Wall& w, btVector3& lo, btVector3& hi) const {
+    btTransform t;
+    t.setIdentity();
+    const Eigen::Matrix3d& r = w.body_to_world.linear();
+    t.setBasis(btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)));
+    t.setOrigin(bt(w.body_to_world.translation()));
+    w.shape_bt->getAabb(t, lo, hi);
+    const btVector3 pad(settings.skin_m / 2, settings.skin_m / 2, settings.skin_m / 2);
+    lo -= pad;
+    hi += pad;
+  }
+};
+
+BulletContactFinder::BulletContactFinder(const ContactFinderSettings& settings)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->settings = settings;
+  impl_->cos_merge = std::cos(settings.merge_angle_deg * M_PI / 180.0);
+  // Bullet grows every moved DBVT leaf by this global (5 cm by default, which puts every pair
+  // of millimetre beads in the cache). We fatten our own AABBs by the skin instead.
+  gDbvtMargin = 0;
+}
+
+BulletContactFinder::~BulletContactFinder() = default;
+
+int BulletContactFinder::add_wall(const TriangleMesh& mesh, WallShape shape) {
+  if (mesh.triangles.empty()) throw std::invalid_argument("wall mesh '" + mesh.name + "' has no triangles");
+  auto w = std::make_unique<Wall>();
+  w->shape = shape;
+  w->mesh = mesh;
+  for (const auto& v : mesh.vertices) w->reach = std::max(w->reach, v.norm());
+  if (shape == WallShape::TriangleMesh) {
+    for (const auto& t : mesh.triangles) w->index_storage.insert(w->index_storage.end(), t.begin(), t.end());
+    for (const auto& v : mesh.vertices) w->vertex_storage.insert(w->vertex_storage.end(), {v.x(), v.y(), v.z()});
+    w->mesh_interface = std::make_unique<btTriangleIndexVertexArray>(
+        static_cast<int>(mesh.triangles.size()), w->index_storage.data(), 3 * static_cast<int>(sizeof(int)),
+        static_cast<int>(mesh.vertices.size()), w->vertex_storage.data(), 3 * static_cast<int>(sizeof(double)));
+    auto s = std::make_unique<btBvhTriangleMeshShape>(w->mesh_interface.get(), true, true);
+    s->setMargin(0);
+    w->shape_bt = std::move(s);
+  } else {
+    auto s = std::make_unique<btConvexHullShape>();
+    for (const auto& v : mesh.vertices) s->addPoint(bt(v), false);
+    s->recalcLocalAabb();
+    s->setMargin(0);  // the default 4 cm margin would round the baffle by far more than a bead
+    w->shape_bt = std::move(s);
+  }
+  const int index = static_cast<int>(impl_->walls.size());
+  w->tag = {true, index};
+  btVector3 lo, hi;
+  impl_->wall_aabb(*w, lo, hi);
+  w->proxy = impl_->broadphase.createProxy(lo, hi, w->shape_bt->getShapeType(), &w->tag, kWallGroup,
+                                           kBeadGroup, &impl_->dispatcher);
+  impl_->walls.push_back(std::move(w));
+  return index;
+}
+
+int BulletContactFinder::wall_count() const { return static_cast<int>(impl_->walls.size()); }
+double BulletContactFinder::wall_reach(int body) const { return impl_->walls[body]->reach; }
+
+void BulletContactFinder::set_wall_transform(int body, const Eigen::Isometry3d& body_to_world) {
+  Wall& w = *impl_->walls[body];
+  w.body_to_world = body_to_world;
+  w.world_to_body = body_to_world.inverse();
+}
+
+void BulletContactFinder::reset_beads() {
+  for (auto* p : impl_->bead_proxies) impl_->broadphase.destroyProxy(p, &impl_->dispatcher);
+  impl_->bead_proxies.clear();
+  impl_->bead_tags.clear();
+}
+
+void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
+                                  std::vector<std::pair<int, int>>& bead_pairs,
+                                  std::vector<std::pair<int, int>>& bead_walls) {
+  Impl& m = *impl_;
+  const double half_skin = m.settings.skin_m / 2;
+  const std::size_t n = x.size();
+  if (m.bead_proxies.size() != n) {
+    reset_beads();
+    m.bead_tags.resize(n);
+    m.bead_proxies.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      m.bead_tags[i] = {false, static_cast<int>(i)};
+      const double e = radius[i] + half_skin;
+      m.bead_proxies[i] = m.broadphase.createProxy(bt(x[i]) - btVector3(e, e, e), bt(x[i]) + btVector3(e, e, e),
+                                                   SPHERE_SHAPE_PROXYTYPE, &m.bead_tags[i], kBeadGroup,
+                                                   kBeadGroup | kWallGroup, &m.dispatcher);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double e = radius[i] + half_skin;
+      m.broadphase.setAabb(m.bead_proxies[i], bt(x[i]) - btVector3(e, e, e), bt(x[i]) + btVector3(e, e, e),
+                           &m.dispatcher);
+    }
+  }
+  for (auto& w : m.walls) {
+    btVector3 lo, hi;
+    m.wall_aabb(*w, lo, hi);
+    m.broadphase.setAabb(w->proxy, lo, hi, &m.dispatcher);
+  }
+  m.broadphase.calculateOverlappingPairs(&m.dispatcher);
+
+  bead_pairs.clear();
+  bead_walls.clear();
+  const btBroadphasePairArray& pairs = m.broadphase.getOverlappingPairCache()->getOverlappingPairArray();
+  const double skin = m.settings.skin_m;
+  for (int k = 0; k < pairs.size(); ++k) {
+    const auto* a = static_cast<const ProxyTag*>(pairs[k].m_pProxy0->m_clientObject);
+    const auto* b = static_cast<const ProxyTag*>(pairs[k].m_pProxy1->m_clientObject);
+    if (a->wall && b->wall) continue;
+    if (!a->wall && !b->wall) {
+      // The pair cache keeps stale pairs for a while: always test the true distance.
+      const int i = std::min(a->index, b->index), j = std::max(a->index, b->index);
+      const double reach = radius[i] + radius[j] + skin;
+      if ((x[i] - x[j]).squaredNorm() < reach * reach) bead_pairs.emplace_back(i, j);
+    } else {
+      const int bead = a->wall ? b->index : a->index;
+      const int body = a->wall ? a->index : b->index;
+      bead_walls.emplace_back(bead, body);
+    }
+  }
+  // Narrow the bead-wall candidates to those within the skin of the body's surface.
+  std::vector<std::uint8_t> keep(bead_walls.size(), 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < bead_walls.size(); ++k) {
+    WallHits hits;
+    const auto [bead, body] = bead_walls[k];
+    wall_contacts(body, x[bead], radius[bead], skin, hits);
+    keep[k] = hits.count > 0;
+  }
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < bead_walls.size(); ++k)
+    if (keep[k]) bead_walls[kept++] = bead_walls[k];
+  bead_walls.resize(kept);
+  std::sort(bead_pairs.begin(), bead_pairs.end());
+  std::sort(bead_walls.begin(), bead_walls.end());
+}
+
+void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre, double radius, double max_gap,
+                                        WallHits& out) const {
+  const Wall& w = *impl_->walls[body];
+  out.count = 0;
+  const Eigen::Vector3d p = w.world_to_body * centre;
+  const double reach = radius + max_gap;
+  if (w.shape == WallShape::ConvexHull) {
+    btSphereShape sphere(radius);
+    btVoronoiSimplexSolver simplex;
+    btGjkEpaPenetrationDepthSolver epa;
+    const auto* hull = static_cast<const btConvexShape*>(w.shape_bt.get());
+    btGjkPairDetector gjk(&sphere, hull, &simplex, &epa);
+    btDiscreteCollisionDetectorInterface::ClosestPointInput input;
+    input.m_transformA.setIdentity();
+    input.m_transformA.setOrigin(bt(p));
+    input.m_transformB.setIdentity();
+    input.m_maximumDistanceSquared = reach * reach * 4;
+    GjkResult result;
+    gjk.getClosestPoints(input, result, nullptr);
+    if (!result.has || result.distance >= max_gap) return;
+    Eigen::Vector3d normal = eig(result.normal);
+    const double len = normal.norm();
+    if (!(len > 0)) return;
+    normal /= len;
+    out.hit[0] = {w.body_to_world.linear() * normal, w.body_to_world * eig(result.point), -result.distance};
+    out.count = 1;
+    return;
+  }
+  NearTriangles near(w.mesh, p, reach);
+  const btVector3 e(reach, reach, reach);
+  static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
+  // De-duplicate features: an edge belonging to a triangle hit on its face, and a vertex
+  // belonging to a face- or edge-hit, are the same contact seen from a neighbour.
+  bool drop[NearTriangles::kCap] = {};
+  for (int a = 0; a < near.count; ++a) {
+    const FeatureKey& ka = near.hits[a].key;
+    if (ka.kind == 0) continue;
+    for (int b = 0; b < near.count && !drop[a]; ++b) {
+      if (a == b) continue;
+      const FeatureKey& kb = near.hits[b].key;
+      const auto& tb = w.mesh.triangles[near.hits[b].triangle];
+      if (ka.kind == 1 && kb.kind == 0 && triangle_has_edge(tb, ka.a, ka.b)) drop[a] = true;
+      if (ka.kind == 2 && kb.kind == 0 && triangle_has_vertex(tb, ka.a)) drop[a] = true;
+      if (ka.kind == 2 && kb.kind == 1 && (kb.a == ka.a || kb.b == ka.a)) drop[a] = true;
+    }
+  }
+  // Deepest first; merge contacts with near-parallel normals (concave seams of a faceted shell).
+  int order[NearTriangles::kCap];
+  int m = 0;
+  for (int a = 0; a < near.count; ++a)
+    if (!drop[a]) order[m++] = a;
+  std::sort(order, order + m, [&](int a, int b) {
+    if (near.hits[a].distance2 != near.hits[b].distance2) return near.hits[a].distance2 < near.hits[b].distance2;
+    return a < b;
+  });
+  for (int k = 0; k < m && out.count < WallHits::kMaxHits; ++k) {
+    const TriangleHit& h = near.hits[order[k]];
+    const double dist = std::sqrt(h.distance2);
+    if (!(dist > 0)) continue;  // centre on the surface: no direction (overlap = radius is caught earlier)
+    const Eigen::Vector3d n_body = (p - h.point) / dist;
+    const Eigen::Vector3d n_world = w.body_to_world.linear() * n_body;
+    bool merged = false;
+    for (int q = 0; q < out.count; ++q)
+      if (out.hit[q].normal.dot(n_world) > impl_->cos_merge) merged = true;
+    if (merged) continue;
+    out.hit[out.count++] = {n_world, w.body_to_world * h.point, radius - dist};
+  }
+}
+
+}  // namespace tumble

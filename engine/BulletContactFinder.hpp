@@ -1,0 +1,78 @@
+#pragma once
+// The single Bullet adapter (nothing else includes Bullet). Bullet only finds candidate
+// contacts; the engine computes forces in double precision from its own geometry.
+//
+// - Broadphase (btDbvtBroadphase) as a Verlet-list builder: every bead's AABB is fattened by
+//   skin/2, every wall body's by skin/2, and the candidate pairs are copied into flat lists
+//   that the force loop runs over until the next rebuild. The engine rebuilds when a bead or
+//   a wall point has moved more than skin/2 since the last build, so no contact is missed.
+// - Wall bodies: triangle meshes (btBvhTriangleMeshShape, the drum shell and panels) and
+//   convex hulls (btConvexHullShape, margin 0, the baffles), kinematic: their transform is
+//   set every step.
+// - Narrowphase for a bead and a wall body, in the body frame: for meshes, triangles from
+//   processAllTriangles with our own closest-point test and feature de-duplication (one
+//   contact per face, edge or vertex region; near-parallel contacts merged); for hulls,
+//   Bullet's GJK (EPA when the centre is inside).
+#include "engine/TriangleMesh.hpp"
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace tumble {
+
+enum class WallShape { TriangleMesh, ConvexHull };
+
+struct WallHit {
+  Eigen::Vector3d normal;  // unit, world frame, from the wall towards the bead centre
+  Eigen::Vector3d point;   // world frame, on the wall surface, m
+  double overlap = 0;      // m, > 0 when touching (radius minus centre distance)
+};
+
+// Up to kMaxHits contacts of one bead with one wall body.
+struct WallHits {
+  static constexpr int kMaxHits = 4;
+  WallHit hit[kMaxHits];
+  int count = 0;
+};
+
+struct ContactFinderSettings {
+  double skin_m = 3e-4;             // Verlet skin, m: candidates are kept within this gap
+  double merge_angle_deg = 15.0;    // contacts of one bead with one mesh whose normals are
+                                    // closer than this are merged (the deepest kept): the
+                                    // concave seam between two shell facets gives one contact
+};
+
+class BulletContactFinder {
+ public:
+  explicit BulletContactFinder(const ContactFinderSettings& settings);
+  ~BulletContactFinder();
+  BulletContactFinder(const BulletContactFinder&) = delete;
+  BulletContactFinder& operator=(const BulletContactFinder&) = delete;
+
+  // Adds a kinematic wall body; returns its index. Mesh vertices in the body frame, m.
+  int add_wall(const TriangleMesh& mesh, WallShape shape);
+  int wall_count() const;
+  // Largest distance of the body's vertices from the origin of its frame, m.
+  double wall_reach(int body) const;
+  void set_wall_transform(int body, const Eigen::Isometry3d& body_to_world);
+
+  // Rebuilds the candidate lists from the broadphase. Bead pairs (i < j, sorted) whose gap
+  // is below the skin; bead-wall pairs (bead, body), sorted, whose gap is below the skin.
+  void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
+               std::vector<std::pair<int, int>>& bead_pairs,
+               std::vector<std::pair<int, int>>& bead_walls);
+  // Drops all bead proxies (after beads were removed); the next rebuild recreates them.
+  void reset_beads();
+
+  // Contacts (overlap > -max_gap) of a sphere with one wall body. Thread-safe.
+  void wall_contacts(int body, const Eigen::Vector3d& centre, double radius, double max_gap,
+                     WallHits& out) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tumble

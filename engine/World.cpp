@@ -1,0 +1,402 @@
+#include "engine/World.hpp"
+
+#include "contact/EffectiveProperties.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace tumble {
+
+namespace {
+constexpr double kSlotMatchCos = 0.7071;  // a wall contact keeps its history if its normal
+                                          // turned less than 45 degrees since the last step
+}
+
+World::World(const WorldSettings& settings, std::vector<Material> materials, PairTable pairs)
+    : settings_(settings), materials_(std::move(materials)), pair_table_(std::move(pairs)),
+      finder_(std::make_unique<BulletContactFinder>(settings.finder)) {
+  if (!(settings_.time_step_s > 0)) throw std::invalid_argument("time step must be > 0");
+  if (!(settings_.finder.skin_m > 0)) throw std::invalid_argument("skin must be > 0");
+  if (pair_table_.materials() != materials_.size())
+    throw std::invalid_argument("pair table size differs from the number of materials");
+  const std::size_t nm = materials_.size();
+  coeff_.resize(nm * nm);
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b) {
+      PairCoefficients& c = coeff_[a * nm + b];
+      c.youngs_star = effective_youngs(materials_[a], materials_[b]);
+      c.shear_star = effective_shear(materials_[a], materials_[b]);
+      if (pair_table_.has(a, b)) {
+        const PairProperties& p = pair_table_.get(a, b);
+        c.beta = damping_beta(p.restitution);
+        c.mu_s = p.sliding_friction;
+        c.mu_r = p.rolling_friction;
+      } else {
+        c.beta = std::numeric_limits<double>::quiet_NaN();  // must not be used: caught in add_*
+        c.mu_s = c.mu_r = 0;
+      }
+    }
+  if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
+}
+
+World::~World() = default;
+
+int World::add_wall(const WallBody& body, const TriangleMesh& mesh) {
+  if (body.material < 0 || static_cast<std::size_t>(body.material) >= materials_.size())
+    throw std::invalid_argument("wall '" + body.name + "': material index out of range");
+  const int index = finder_->add_wall(mesh, body.shape);
+  finder_->set_wall_transform(index, motion_.transform(time_));
+  max_wall_reach_ = std::max(max_wall_reach_, finder_->wall_reach(index));
+  wall_bodies_.push_back(body);
+  rebuild_needed_ = true;
+  return index;
+}
+
+void World::add_bead(const BeadSpec& bead) {
+  if (bead.material < 0 || static_cast<std::size_t>(bead.material) >= materials_.size())
+    throw std::invalid_argument("bead " + std::to_string(bead.id) + ": material index out of range");
+  if (!(bead.radius_m > 0) || !(bead.density_kg_m3 > 0))
+    throw std::invalid_argument("bead " + std::to_string(bead.id) + ": radius and density must be > 0");
+  beads_.add(bead);
+  rebuild_needed_ = true;
+}
+
+void World::set_drum_motion(const DrumMotion& motion) {
+  motion_ = motion;
+  for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, motion_.transform(time_));
+}
+
+StepProblem World::step() {
+  if (step_ == 0 && time_ == 0) {
+    // F(0) for the first half kick.
+    detect();
+    update_contacts_and_forces();
+    accumulate_forces();
+  }
+  integrate_positions();
+  move_kinematic_bodies();
+  detect();
+  update_contacts_and_forces();
+  accumulate_forces();
+  integrate_velocities();
+  ++step_;
+  return observe();
+}
+
+void World::integrate_positions() {
+  const double t0 = omp_get_wtime();
+  const double dt = settings_.time_step_s, h = 0.5 * dt;
+  const std::size_t n = beads_.size();
+  auto& b = beads_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    b.v[i] += b.force[i] * (b.inv_mass[i] * h);
+    b.w[i] += b.torque[i] * (b.inv_inertia[i] * h);
+    b.x[i] += b.v[i] * dt;
+  }
+  times_.integrate += omp_get_wtime() - t0;
+}
+
+void World::move_kinematic_bodies() {
+  time_ += settings_.time_step_s;
+  const Eigen::Isometry3d T = motion_.transform(time_);
+  for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, T);
+}
+
+bool World::skin_used_up() const {
+  if (x_at_build_.size() != beads_.size()) return true;
+  const double limit = 0.5 * settings_.finder.skin_m;
+  if (std::abs(drum_angle() - angle_at_build_) * max_wall_reach_ > limit) return true;
+  const double limit2 = limit * limit;
+  double worst = 0;
+  const std::size_t n = beads_.size();
+#pragma omp parallel for reduction(max : worst) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (beads_.x[i] - x_at_build_[i]).squaredNorm());
+  return worst > limit2;
+}
+
+void World::detect() {
+  const double t0 = omp_get_wtime();
+  if (rebuild_needed_ || skin_used_up()) {
+    std::vector<std::pair<int, int>> bead_pairs, bead_walls;
+    finder_->rebuild(beads_.x, beads_.radius, bead_pairs, bead_walls);
+    pairs_.rebuild(bead_pairs, beads_.size());
+    walls_.rebuild(bead_walls, beads_.size());
+    x_at_build_ = beads_.x;
+    angle_at_build_ = drum_angle();
+    rebuild_needed_ = false;
+    ++rebuilds_;
+  }
+  times_.detect += omp_get_wtime() - t0;
+}
+
+void World::update_contacts_and_forces() {
+  const double t0 = omp_get_wtime();
+  const double dt = settings_.time_step_s;
+  const auto& b = beads_;
+  const ContactModel& model = settings_.model;
+  double worst = 0;
+  const std::size_t np = pairs_.size();
+#pragma omp parallel for reduction(max : worst) schedule(static)
+  for (std::size_t k = 0; k < np; ++k) {
+    const auto [i, j] = pairs_.pair[k];
+    const Eigen::Vector3d d = b.x[i] - b.x[j];
+    const double sum_r = b.radius[i] + b.radius[j];
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= sum_r * sum_r) {
+      pairs_.touching[k] = 0;
+      pairs_.history[k] = ContactHistory{};
+      pairs_.force_on_i[k].setZero();
+      pairs_.torque_on_i[k].setZero();
+      pairs_.torque_on_j[k].setZero();
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    ContactGeometry g;
+    g.normal = d / dist;  // from j (body 2) to i (body 1)
+    g.overlap = sum_r - dist;
+    g.arm1 = b.radius[i] - 0.5 * g.overlap;
+    g.arm2 = b.radius[j] - 0.5 * g.overlap;
+    RelativeMotion m;
+    m.velocity = b.v[i] - b.v[j] + b.w[i].cross(-g.arm1 * g.normal) - b.w[j].cross(g.arm2 * g.normal);
+    m.spin = b.w[i] - b.w[j];
+    const PairCoefficients& pc = coefficients(b.material[i], b.material[j]);
+    ContactConstants c;
+    c.youngs_star = pc.youngs_star;
+    c.shear_star = pc.shear_star;
+    c.beta = pc.beta;
+    c.sliding_friction = pc.mu_s;
+    c.rolling_friction = pc.mu_r;
+    c.radius_star = effective_radius(b.radius[i], b.radius[j]);
+    c.mass_star = effective_mass(b.mass[i], b.mass[j]);
+    const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], b.inv_inertia[j]}, dt, pairs_.history[k]);
+    pairs_.touching[k] = 1;
+    pairs_.force_on_i[k] = f.force_on_1;
+    pairs_.torque_on_i[k] = f.torque_on_1;
+    pairs_.torque_on_j[k] = f.torque_on_2;
+    worst = std::max(worst, g.overlap / (2.0 * std::min(b.radius[i], b.radius[j])));
+  }
+
+  const double omega = drum_omega();
+  const Eigen::Vector3d wall_spin(0, 0, omega);
+  const std::size_t nw = walls_.size();
+#pragma omp parallel for reduction(max : worst) schedule(static)
+  for (std::size_t k = 0; k < nw; ++k) {
+    const auto [i, body] = walls_.pair[k];
+    WallHits hits;
+    finder_->wall_contacts(body, b.x[i], b.radius[i], 0.0, hits);
+    const auto old = walls_.slots[k];
+    auto& slots = walls_.slots[k];
+    slots = {};
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+    const PairCoefficients& pc = coefficients(b.material[i], wall_bodies_[body].material);
+    ContactConstants c;
+    c.youngs_star = pc.youngs_star;
+    c.shear_star = pc.shear_star;
+    c.beta = pc.beta;
+    c.sliding_friction = pc.mu_s;
+    c.rolling_friction = pc.mu_r;
+    c.radius_star = b.radius[i];
+    c.mass_star = b.mass[i];
+    int used = 0;
+    for (int h = 0; h < hits.count && used < WallCandidateList::kSlots; ++h) {
+      if (!(hits.hit[h].overlap > 0)) continue;
+      const WallHit& hit = hits.hit[h];
+      WallContactSlot& slot = slots[used++];
+      // The history follows the contact whose normal is closest to this one.
+      double best = kSlotMatchCos;
+      for (const auto& o : old)
+        if (o.active && o.normal.dot(hit.normal) > best) {
+          best = o.normal.dot(hit.normal);
+          slot.history = o.history;
+        }
+      slot.normal = hit.normal;
+      slot.active = true;
+      ContactGeometry g;
+      g.normal = hit.normal;  // from the wall (body 2) to the bead (body 1)
+      g.overlap = hit.overlap;
+      g.arm1 = b.radius[i] - hit.overlap;
+      g.arm2 = 0;
+      RelativeMotion m;
+      const Eigen::Vector3d wall_velocity = wall_spin.cross(hit.point);
+      m.velocity = b.v[i] + b.w[i].cross(-g.arm1 * g.normal) - wall_velocity;
+      m.spin = b.w[i] - wall_spin;
+      const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
+      force += f.force_on_1;
+      torque += f.torque_on_1;
+      worst = std::max(worst, hit.overlap / (2.0 * b.radius[i]));
+    }
+    walls_.force[k] = force;
+    walls_.torque[k] = torque;
+    walls_.touching[k] = used > 0;
+  }
+  last_max_overlap_ = worst;
+  times_.forces += omp_get_wtime() - t0;
+}
+
+void World::accumulate_forces() {
+  const double t0 = omp_get_wtime();
+  auto& b = beads_;
+  const std::size_t n = b.size();
+  const Eigen::Vector3d g = settings_.gravity_m_s2;
+  const double now = time_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d f = b.mass[i] * g;
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    for (int e = pairs_.bead_start[i]; e < pairs_.bead_start[i + 1]; ++e) {
+      const int entry = pairs_.bead_entry[e];
+      const int k = entry >> 1;
+      if (entry & 1) {
+        f -= pairs_.force_on_i[k];
+        t += pairs_.torque_on_j[k];
+      } else {
+        f += pairs_.force_on_i[k];
+        t += pairs_.torque_on_i[k];
+      }
+    }
+    for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
+      f += walls_.force[k];
+      t += walls_.torque[k];
+      if (walls_.touching[k] && wall_bodies_[walls_.pair[k].second].peripheral &&
+          std::isnan(b.first_wall_contact_s[i]))
+        b.first_wall_contact_s[i] = now;
+    }
+    b.force[i] = f;
+    b.torque[i] = t;
+  }
+  times_.accumulate += omp_get_wtime() - t0;
+}
+
+void World::integrate_velocities() {
+  const double t0 = omp_get_wtime();
+  const double h = 0.5 * settings_.time_step_s;
+  auto& b = beads_;
+  const std::size_t n = b.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    b.v[i] += b.force[i] * (b.inv_mass[i] * h);
+    b.w[i] += b.torque[i] * (b.inv_inertia[i] * h);
+  }
+  times_.integrate += omp_get_wtime() - t0;
+}
+
+StepProblem World::observe() {
+  const double t0 = omp_get_wtime();
+  StepProblem problem;
+  const auto& b = beads_;
+  const std::size_t n = b.size();
+  // NaN anywhere in the state.
+  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+#pragma omp parallel for reduction(min : bad) schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (!b.x[i].allFinite() || !b.v[i].allFinite() || !b.w[i].allFinite()) bad = std::min<std::int64_t>(bad, i);
+  if (bad != std::numeric_limits<std::int64_t>::max()) {
+    problem.kind = StepProblem::Kind::NotANumber;
+    problem.step = step_;
+    problem.bead_id = b.id[bad];
+    std::ostringstream s;
+    s << "bead " << b.id[bad] << " has a non-finite position, velocity or spin at step " << step_
+      << " (t = " << time_ << " s); hint: the time step may be too large for the stiffness or speed";
+    problem.message = s.str();
+  } else if (last_max_overlap_ > settings_.max_overlap_ratio) {
+    // Find the bead (serial, only on failure).
+    double worst = 0;
+    std::int64_t who = -1;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      if (!pairs_.touching[k]) continue;
+      const auto [i, j] = pairs_.pair[k];
+      const double ov = b.radius[i] + b.radius[j] - (b.x[i] - b.x[j]).norm();
+      const double r = ov / (2 * std::min(b.radius[i], b.radius[j]));
+      if (r > worst) { worst = r; who = b.id[b.radius[i] <= b.radius[j] ? i : j]; }
+    }
+    for (std::size_t k = 0; k < walls_.size(); ++k) {
+      if (!walls_.touching[k]) continue;
+      const int i = walls_.pair[k].first;
+      for (const auto& s : walls_.slots[k]) {
+        if (!s.active) continue;
+        // overlap is not stored; recompute through the finder
+        WallHits hits;
+        finder_->wall_contacts(walls_.pair[k].second, b.x[i], b.radius[i], 0.0, hits);
+        for (int h = 0; h < hits.count; ++h) {
+          const double r = hits.hit[h].overlap / (2 * b.radius[i]);
+          if (r > worst) { worst = r; who = b.id[i]; }
+        }
+        break;
+      }
+    }
+    problem.kind = StepProblem::Kind::ExcessiveOverlap;
+    problem.step = step_;
+    problem.bead_id = who;
+    problem.value = last_max_overlap_;
+    std::ostringstream s;
+    s << "bead " << who << " overlaps by " << 100 * last_max_overlap_ << " % of its diameter at step "
+      << step_ << " (t = " << time_ << " s), above the limit of " << 100 * settings_.max_overlap_ratio
+      << " %; hint: reduce the time step, or check the fill and the wall meshes";
+    problem.message = s.str();
+  }
+  // Beads that left the drum.
+  const Containment& box = settings_.containment;
+  if (!problem && box.radius_m > 0) {
+    std::vector<std::uint8_t> keep(n, 1);
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double margin = 2 * b.radius[i];
+      const double rxy = std::hypot(b.x[i].x(), b.x[i].y());
+      if (rxy > box.radius_m + margin || std::abs(b.x[i].z()) > box.half_depth_m + margin) {
+        keep[i] = 0;
+        any = true;
+      }
+    }
+    if (any) remove_lost_beads(keep);
+  }
+  times_.observe += omp_get_wtime() - t0;
+  return problem;
+}
+
+void World::remove_lost_beads(const std::vector<std::uint8_t>& keep) {
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    if (!keep[i]) lost_ids_.push_back(beads_.id[i]);
+  const std::vector<int> map = beads_.compact(keep);
+  remap_beads(pairs_, map);
+  remap_beads(walls_, map);
+  finder_->reset_beads();
+  rebuild_needed_ = true;
+  // The per-bead CSR offsets are stale until the rebuild; rebuild now so forces stay valid.
+  detect();
+  update_contacts_and_forces();
+  accumulate_forces();
+}
+
+WorldDiagnostics World::diagnostics() const {
+  WorldDiagnostics d;
+  const auto& b = beads_;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    d.kinetic_energy_j += 0.5 * b.mass[i] * b.v[i].squaredNorm();
+    if (b.inv_inertia[i] > 0) d.kinetic_energy_j += 0.5 * b.w[i].squaredNorm() / b.inv_inertia[i];
+  }
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.touching[k]) continue;
+    ++d.bead_contacts;
+    if (b.cls[pairs_.pair[k].first] != b.cls[pairs_.pair[k].second]) ++d.unlike_contacts;
+  }
+  for (std::size_t k = 0; k < walls_.size(); ++k) d.wall_contacts += walls_.touching[k];
+  d.max_overlap_ratio = last_max_overlap_;
+  d.beads_lost = static_cast<std::int64_t>(lost_ids_.size());
+  d.rebuilds = rebuilds_;
+  return d;
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>> World::touching_bead_pairs() const {
+  std::vector<std::pair<std::int64_t, std::int64_t>> out;
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    if (pairs_.touching[k]) out.emplace_back(beads_.id[pairs_.pair[k].first], beads_.id[pairs_.pair[k].second]);
+  return out;
+}
+
+}  // namespace tumble

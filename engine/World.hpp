@@ -1,0 +1,131 @@
+#pragma once
+// The simulated world: beads, kinematic wall bodies, the contact table, and the step.
+//
+// One step (velocity Verlet, double precision) is a list of named stages, each callable alone:
+//   integrate_positions      v += F/m dt/2, x += v dt  (and the same for spin)
+//   move_kinematic_bodies    t += dt; wall transforms from the prescribed drum motion
+//   detect                   rebuild the candidate lists through Bullet when the skin is used up
+//   update_contacts_and_forces  contact geometry, laws, history; per-contact results
+//   accumulate_forces        per bead, in a fixed order (same result for any thread count)
+//   integrate_velocities     v += F/m dt/2 (and spin)
+//   observe                  NaN, overlap and escape checks; lost beads removed
+// Velocity-dependent laws see the half-step velocities.
+#include "contact/Material.hpp"
+#include "contact/PairTable.hpp"
+#include "engine/BeadState.hpp"
+#include "engine/BulletContactFinder.hpp"
+#include "engine/ContactLists.hpp"
+#include "engine/DrumMotion.hpp"
+#include "engine/WorldSettings.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tumble {
+
+struct WallBody {
+  std::string name;
+  int material = 0;         // index into the world's materials
+  bool peripheral = false;  // the drum's peripheral wall: its first contacts are recorded
+  WallShape shape = WallShape::TriangleMesh;
+};
+
+// What went wrong in a step, with the bead and the step, and a hint.
+struct StepProblem {
+  enum class Kind { None, NotANumber, ExcessiveOverlap };
+  Kind kind = Kind::None;
+  std::int64_t step = 0;
+  std::int64_t bead_id = -1;
+  double value = 0;  // the overlap ratio, for ExcessiveOverlap
+  std::string message;
+  explicit operator bool() const { return kind != Kind::None; }
+};
+
+struct WorldDiagnostics {
+  double kinetic_energy_j = 0;      // translational + rotational, J
+  std::int64_t bead_contacts = 0;   // touching bead pairs
+  std::int64_t wall_contacts = 0;   // touching bead-wall pairs
+  std::int64_t unlike_contacts = 0; // touching bead pairs of different classes
+  double max_overlap_ratio = 0;     // largest overlap over the smaller diameter, last step
+  std::int64_t beads_lost = 0;      // removed since the start
+  std::int64_t rebuilds = 0;        // candidate-list rebuilds since the start
+};
+
+struct StageTimes {  // s, wall clock, accumulated
+  double integrate = 0, detect = 0, forces = 0, accumulate = 0, observe = 0;
+};
+
+class World {
+ public:
+  World(const WorldSettings& settings, std::vector<Material> materials, PairTable pairs);
+  ~World();
+
+  int add_wall(const WallBody& body, const TriangleMesh& mesh);
+  void add_bead(const BeadSpec& bead);
+  void set_drum_motion(const DrumMotion& motion);
+
+  // Advances one step; returns a problem if the state became invalid (the state is then
+  // that of the failing step; callers keep the last good snapshot).
+  StepProblem step();
+
+  // The stages, in order (see the top of this file).
+  void integrate_positions();
+  void move_kinematic_bodies();
+  void detect();
+  void update_contacts_and_forces();
+  void accumulate_forces();
+  void integrate_velocities();
+  StepProblem observe();
+
+  const BeadState& beads() const { return beads_; }
+  BeadState& mutable_beads() { return beads_; }  // tests and insertion; forces a rebuild
+  const WorldSettings& settings() const { return settings_; }
+  const std::vector<Material>& materials() const { return materials_; }
+  const DrumMotion& drum_motion() const { return motion_; }
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_; }
+  double drum_angle() const { return motion_.angle(time_); }
+  double drum_omega() const { return motion_.omega(time_); }
+  WorldDiagnostics diagnostics() const;  // computes kinetic energy (serial, deterministic)
+  const StageTimes& stage_times() const { return times_; }
+  std::vector<std::pair<std::int64_t, std::int64_t>> touching_bead_pairs() const;  // by id
+  const BeadPairList& bead_pairs() const { return pairs_; }
+  const WallCandidateList& wall_candidates() const { return walls_; }
+  const std::vector<std::int64_t>& lost_bead_ids() const { return lost_ids_; }
+  void request_rebuild() { rebuild_needed_ = true; }
+
+ private:
+  struct PairCoefficients {
+    double youngs_star, shear_star, beta, mu_s, mu_r;
+  };
+  const PairCoefficients& coefficients(int mat_a, int mat_b) const {
+    return coeff_[static_cast<std::size_t>(mat_a) * materials_.size() + mat_b];
+  }
+  bool skin_used_up() const;
+  void remove_lost_beads(const std::vector<std::uint8_t>& keep);
+
+  WorldSettings settings_;
+  std::vector<Material> materials_;
+  PairTable pair_table_;
+  std::vector<PairCoefficients> coeff_;
+  BeadState beads_;
+  std::vector<WallBody> wall_bodies_;
+  std::unique_ptr<BulletContactFinder> finder_;
+  DrumMotion motion_;
+  BeadPairList pairs_;
+  WallCandidateList walls_;
+  std::vector<Eigen::Vector3d> x_at_build_;
+  double angle_at_build_ = 0;
+  double max_wall_reach_ = 0;
+  bool rebuild_needed_ = true;
+  double time_ = 0;
+  std::int64_t step_ = 0;
+  double last_max_overlap_ = 0;
+  std::int64_t rebuilds_ = 0;
+  std::vector<std::int64_t> lost_ids_;
+  StageTimes times_;
+};
+
+}  // namespace tumble

@@ -1,0 +1,28 @@
+#pragma once
+// Settings of a simulated world, with units. Scenes fill them; the World validates them once.
+#include "contact/ContactModel.hpp"
+#include "engine/BulletContactFinder.hpp"
+
+#include <Eigen/Core>
+
+namespace tumble {
+
+// Where beads must stay. A bead whose centre is further than one diameter outside this
+// cylinder (axis z, centred on the origin) has left the drum: it is counted and removed.
+struct Containment {
+  double radius_m = 0;      // m, 0 = no check
+  double half_depth_m = 0;  // m
+};
+
+struct WorldSettings {
+  double time_step_s = 0;                                   // s, > 0
+  Eigen::Vector3d gravity_m_s2{0.0, -9.81, 0.0};            // m/s^2
+  ContactModel model;                                       // the slots of the contact law
+  ContactFinderSettings finder;                             // skin, merge angle
+  Containment containment;
+  double max_overlap_ratio = 0.05;  // 1: an overlap above this fraction of the smaller
+                                    // bead's diameter stops the run
+  int threads = 0;                  // OpenMP threads; 0 = OpenMP's default
+};
+
+}  // namespace tumble
