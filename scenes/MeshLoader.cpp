@@ -2,6 +2,7 @@
 
 #include "scenes/InputError.hpp"
 
+#include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
@@ -60,8 +61,9 @@ std::vector<TriangleMesh> load_meshes(const std::string& path, double metres_per
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                   aiComponent_COLORS | aiComponent_TEXCOORDS);
-  // Keep triangles only: points and lines (after triangulation) are dropped.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // SortByPType splits meshes that mix points, lines and triangles; the meshes without
+  // triangles are skipped below (removing them in assimp would end in its less helpful
+  // "No meshes remaining" error).
   const unsigned flags = aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices |
                          aiProcess_Triangulate | aiProcess_SortByPType;
   const aiScene* scene = importer.ReadFile(path, flags);
@@ -85,7 +87,7 @@ std::vector<TriangleMesh> load_meshes(const std::string& path, double metres_per
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // SortByPType removed the rest
+      if (face.mNumIndices != 3) continue;  // a point or line mesh: skipped below
       m.triangles.push_back({static_cast<int>(face.mIndices[0]), static_cast<int>(face.mIndices[1]),
                              static_cast<int>(face.mIndices[2])});
     }
