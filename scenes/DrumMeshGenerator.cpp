@@ -2,6 +2,7 @@
 
 #include "scenes/InputError.hpp"
 
+#include <Eigen/Geometry>
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
