@@ -1,0 +1,76 @@
+#pragma once
+// Small worlds for engine tests: the paper's CA beads and steel, planes and boxes.
+#include "engine/World.hpp"
+
+#include <cmath>
+
+namespace tumble::test {
+
+inline Material ca() { return {"CA", 1280, 2.8e6, 0.4, 1e6}; }
+inline Material steel() { return {"steel", 7800, 182e9, 0.3, 0}; }
+
+// Two materials: 0 = CA (beads), 1 = steel (walls).
+inline World make_world(double dt, PairProperties bead_bead, PairProperties bead_wall,
+                        ContactModel model = {}, Eigen::Vector3d gravity = {0, -9.81, 0}) {
+  WorldSettings s;
+  s.time_step_s = dt;
+  s.gravity_m_s2 = gravity;
+  s.model = model;
+  s.finder.skin_m = 2e-4;
+  PairTable t(2);
+  t.set(0, 0, bead_bead);
+  t.set(0, 1, bead_wall);
+  t.set(1, 1, bead_wall);
+  return World(s, {ca(), steel()}, t);
+}
+
+// A square plane at y = 0 of half-width h, split into two triangles along its diagonal.
+inline TriangleMesh plane_mesh(double h) {
+  TriangleMesh m;
+  m.name = "plane";
+  m.vertices = {{-h, 0, -h}, {h, 0, -h}, {h, 0, h}, {-h, 0, h}};
+  m.triangles = {{0, 2, 1}, {0, 3, 2}};
+  return m;
+}
+
+// A closed box [-a, a]^3 (12 triangles), normals inwards.
+inline TriangleMesh box_mesh(double a) {
+  TriangleMesh m;
+  m.name = "box";
+  for (int k = 0; k < 8; ++k) m.vertices.emplace_back(k & 1 ? a : -a, k & 2 ? a : -a, k & 4 ? a : -a);
+  const int q[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  for (const auto& f : q) {
+    m.triangles.push_back({f[0], f[1], f[2]});
+    m.triangles.push_back({f[0], f[2], f[3]});
+  }
+  return m;
+}
+
+// An open cylinder of radius r along z, depth d, n facets (vertices on the circle).
+inline TriangleMesh cylinder_mesh(double r, double d, int n) {
+  TriangleMesh m;
+  m.name = "shell";
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;
+    m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), -d / 2);
+    m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), d / 2);
+  }
+  for (int k = 0; k < n; ++k) {
+    const int a = 2 * k, b = 2 * ((k + 1) % n);
+    m.triangles.push_back({a, b, b + 1});
+    m.triangles.push_back({a, b + 1, a + 1});
+  }
+  return m;
+}
+
+inline BeadSpec bead(std::int64_t id, double radius, Eigen::Vector3d x, Eigen::Vector3d v = Eigen::Vector3d::Zero()) {
+  BeadSpec b;
+  b.id = id;
+  b.radius_m = radius;
+  b.density_kg_m3 = 1280;
+  b.position = x;
+  b.velocity = v;
+  return b;
+}
+
+}  // namespace tumble::test

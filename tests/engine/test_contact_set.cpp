@@ -1,0 +1,76 @@
+// The contact set found through Bullet equals a brute-force search at every step.
+#include "TestWorlds.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace tumble;
+using namespace tumble::test;
+
+namespace {
+
+std::set<std::pair<int, int>> brute_force_pairs(const BeadState& b) {
+  std::set<std::pair<int, int>> out;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    for (std::size_t j = i + 1; j < b.size(); ++j) {
+      const double r = b.radius[i] + b.radius[j];
+      if ((b.x[i] - b.x[j]).squaredNorm() < r * r) out.emplace(static_cast<int>(i), static_cast<int>(j));
+    }
+  return out;
+}
+
+// Planes of the box [-a, a]^3 a bead touches, as (bead, face) pairs.
+std::multiset<int> brute_force_box(const BeadState& b, double a) {
+  std::multiset<int> out;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      if (b.x[i][k] + b.radius[i] > a) out.insert(static_cast<int>(i));
+      if (b.x[i][k] - b.radius[i] < -a) out.insert(static_cast<int>(i));
+    }
+  return out;
+}
+
+}  // namespace
+
+TEST(ContactSet, BulletEqualsBruteForceOn2000MovingBeadsAtEveryStep) {
+  const double a = 0.0135;  // box half-width: 2,000 beads of 1.8 to 2.0 mm on a jittered 2 mm lattice
+  World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0});
+  w.add_wall({"box", 1, false, WallShape::TriangleMesh}, box_mesh(a));
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double spacing = 2.0e-3;
+  int id = 0;
+  for (double x = -a + 1.3e-3; x < a - 1.3e-3 && id < 2000; x += spacing)
+    for (double y = -a + 1.3e-3; y < a - 1.3e-3 && id < 2000; y += spacing)
+      for (double z = -a + 1.3e-3; z < a - 1.3e-3 && id < 2000; z += spacing) {
+        const double r = 0.9e-3 + 0.1e-3 * (0.5 + 0.5 * u(rng));  // 1.8 to 2.0 mm
+        w.add_bead(bead(id++, r, {x + 2e-5 * u(rng), y + 2e-5 * u(rng), z + 2e-5 * u(rng)},
+                        {0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng)}));
+      }
+  ASSERT_EQ(id, 2000);
+  std::int64_t checked_pairs = 0, checked_walls = 0;
+  for (int s = 0; s < 200; ++s) {
+    const StepProblem p = w.step();
+    ASSERT_FALSE(p) << p.message;
+    const BeadState& b = w.beads();
+    std::set<std::pair<int, int>> found;
+    const auto& pl = w.bead_pairs();
+    for (std::size_t k = 0; k < pl.size(); ++k)
+      if (pl.touching[k]) found.insert(pl.pair[k]);
+    const auto expected = brute_force_pairs(b);
+    ASSERT_EQ(found, expected) << "step " << s;
+    std::multiset<int> found_walls;
+    const auto& wl = w.wall_candidates();
+    for (std::size_t k = 0; k < wl.size(); ++k)
+      for (const auto& slot : wl.slots[k])
+        if (slot.active) found_walls.insert(wl.pair[k].first);
+    ASSERT_EQ(found_walls, brute_force_box(b, a)) << "step " << s;
+    checked_pairs += static_cast<std::int64_t>(expected.size());
+    checked_walls += static_cast<std::int64_t>(found_walls.size());
+  }
+  EXPECT_GT(checked_pairs, 200 * 100);  // the test saw many contacts
+  EXPECT_GT(checked_walls, 200 * 10);
+  EXPECT_GT(w.diagnostics().rebuilds, 3);  // and the lists were rebuilt during the run
+}

@@ -1,0 +1,49 @@
+// Same seed and scene, 1 thread and 2 threads: identical state bit for bit.
+#include "TestWorlds.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+#include <random>
+
+using namespace tumble;
+using namespace tumble::test;
+
+namespace {
+
+BeadState run(int threads, int steps) {
+  omp_set_num_threads(threads);
+  World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0});
+  w.add_wall({"shell", 1, true, WallShape::TriangleMesh}, cylinder_mesh(0.02, 0.01, 64));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int id = 0;
+  for (double x = -0.016; x < 0.016; x += 2.05e-3)
+    for (double y = -0.016; y < 0.004; y += 2.05e-3)
+      for (double z = -0.0035; z < 0.004; z += 2.05e-3)
+        if (x * x + y * y < 0.017 * 0.017) w.add_bead(bead(id++, 1e-3 * (1 + 0.02 * u(rng)), {x, y, z}, {0.2 * u(rng), -0.3, 0.1 * u(rng)}));
+  DrumMotion m;
+  m.speed_rpm = 30;
+  w.set_drum_motion(m);
+  for (int s = 0; s < steps; ++s) EXPECT_FALSE(w.step());
+  EXPECT_GT(w.diagnostics().bead_contacts, 50);  // a dense, colliding bed
+  return w.beads();
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+}  // namespace
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalPositionsAfter1000Steps) {
+  const BeadState one = run(1, 1000);
+  const BeadState two = run(2, 1000);
+  omp_set_num_threads(2);
+  ASSERT_EQ(one.size(), two.size());
+  EXPECT_TRUE(same_bits(one.x, two.x));
+  EXPECT_TRUE(same_bits(one.v, two.v));
+  EXPECT_TRUE(same_bits(one.w, two.w));
+}
