@@ -229,7 +229,12 @@ Image Renderer::draw(const Snapshot& s, const std::vector<std::size_t>& beads, c
   if (v.width <= 0 || v.height <= 0) throw std::runtime_error("render: empty image size");
   context_->make_current();
   Gl& g = *gl_;
-  const int samples = std::max(0, v.msaa_samples);
+  // Multisampled buffers cost 8 bytes per sample; above kMaxSamples (about 400 MB of GL
+  // buffers, e.g. 20 px/mm over a 300 mm drum) use fewer samples: the beads are large there.
+  constexpr double kMaxSamples = 50e6;
+  int samples = std::max(0, v.msaa_samples);
+  while (samples > 0 && double(v.width) * v.height * samples > kMaxSamples) samples /= 2;
+  if (samples == 1) samples = 0;
   g.ensure_targets(v.width, v.height, samples);
   glBindFramebuffer(GL_FRAMEBUFFER, samples > 0 ? g.fbo_ms : g.fbo);
   glViewport(0, 0, v.width, v.height);
@@ -329,20 +334,15 @@ Image Renderer::draw(const Snapshot& s, const std::vector<std::size_t>& beads, c
     glBlitFramebuffer(0, 0, v.width, v.height, 0, 0, v.width, v.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo);
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(v.width) * v.height * 4);
+  Image img(v.width, v.height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, v.width, v.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glReadPixels(0, 0, v.width, v.height, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
   const GLenum err = glGetError();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (err != GL_NO_ERROR) throw std::runtime_error("render: GL error " + std::to_string(err));
-  Image img(v.width, v.height);
-  for (int y = 0; y < v.height; ++y) {
-    const std::uint8_t* src = &rgba[static_cast<std::size_t>(v.height - 1 - y) * v.width * 4];
-    std::uint8_t* dst = &img.rgb[static_cast<std::size_t>(y) * v.width * 3];
-    for (int x = 0; x < v.width; ++x) {
-      dst[3 * x] = src[4 * x]; dst[3 * x + 1] = src[4 * x + 1]; dst[3 * x + 2] = src[4 * x + 2];
-    }
-  }
+  const std::size_t row = static_cast<std::size_t>(v.width) * 3;
+  for (int y = 0; y < v.height / 2; ++y)
+    std::swap_ranges(img.rgb.begin() + y * row, img.rgb.begin() + (y + 1) * row, img.rgb.begin() + (v.height - 1 - y) * row);
   return img;
 }
 

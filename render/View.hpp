@@ -31,7 +31,8 @@ struct View {
   Rgb baffle{0xa4, 0xa8, 0xad};
   double rim_width_mm = 2.0;      // drawn width of the rim ring, mm
 
-  int msaa_samples = 4;           // multisampling with alpha-to-coverage edges; 0 = off
+  int msaa_samples = 4;           // multisampling with alpha-to-coverage edges; 0 = off; halved
+                                  // while width x height x samples > 50e6 (memory)
 };
 
 }  // namespace tumble::render

@@ -62,7 +62,9 @@ TEST(LayerImage, BeadCentresHaveClassColourAndBackgroundDoesNot) {
     // for a 2 mm bead) from the sphere's front-facing point, where the shading is exact.
     EXPECT_LE(max_channel_diff(got, want), 16) << "bead " << i;
     for (const auto& c : s.classes) {
-      if (c.colour != want) EXPECT_GT(max_channel_diff(got, c.colour), 60) << "bead " << i;
+      if (c.colour != want) {
+        EXPECT_GT(max_channel_diff(got, c.colour), 60) << "bead " << i;
+      }
     }
   }
   // The centre-layer bead at the axis is not drawn in the front layer.

@@ -75,7 +75,7 @@ TEST(RenderCommand, FramesAndRecording) {
   const std::string y = ss.str();
   EXPECT_NE(y.find("format: tumble-recording/1"), std::string::npos);
   EXPECT_NE(y.find("pixels_per_mm: 2"), std::string::npos);
-  EXPECT_NE(y.find("axis_px: [108, 108]"), std::string::npos);
+  EXPECT_NE(y.find("axis_px: [120, 120]"), std::string::npos);   // photo margin 10 mm
   EXPECT_EQ(y.find("time_s: -1"), std::string::npos);   // frames start with the rotation
   EXPECT_NE(y.find("time_s: 0\n"), std::string::npos);
   EXPECT_TRUE(fs::exists(rec / "frames" / "frame_000001.png"));
