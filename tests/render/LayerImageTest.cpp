@@ -42,11 +42,16 @@ Snapshot known_beads() {
 TEST(LayerImage, WorksWithDisplayUnset) {
   ::unsetenv("DISPLAY");
   ::unsetenv("WAYLAND_DISPLAY");
+  // A fresh context created after DISPLAY is gone (not the process-wide one, which another
+  // test may have made first).
+  Renderer renderer(make_gl_context());
+  EXPECT_NE(renderer.context().description().find("OSMesa"), std::string::npos);
   const Snapshot s = known_beads();
   RenderSettings r;
-  const Image img = render_layer(s, r);
+  const Image img = render_layer(s, r, &renderer);
   EXPECT_GT(img.width, 0);
-  EXPECT_FALSE(default_renderer().context().description().empty());
+  const ImageGeometry g = image_geometry(s, r.px_per_mm, r.margin_mm);
+  EXPECT_EQ(pixel_at_mm(img, g, 30, 30), r.inside);
 }
 
 TEST(LayerImage, BeadCentresHaveClassColourAndBackgroundDoesNot) {
