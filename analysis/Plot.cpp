@@ -31,6 +31,13 @@ std::array<std::uint8_t, 3> series_colour(std::size_t k) {
 
 namespace {
 
+// Ticks whose last one is at or above hi, so the axis ends on a numbered tick.
+std::vector<double> covering_ticks(double lo, double hi) {
+  auto t = nice_ticks(lo, hi);
+  if (t.size() >= 2 && t.back() < hi - 1e-12 * (hi - lo)) t.push_back(t.back() + (t[1] - t[0]));
+  return t;
+}
+
 struct Canvas {
   cairo_surface_t* surface;
   cairo_t* cr;
@@ -105,17 +112,24 @@ void draw_axes(Canvas& c, const Frame& f, const std::vector<double>& xt, const s
   cairo_stroke(cr);
   c.text(xl, 0.5 * (f.left + f.right), h - 18, 15, 0.5, 1.0);
   c.text(yl, 22, 0.5 * (f.top + f.bottom), 15, 0.5, 0.0, true);
-  c.text(title, 0.5 * w, 20, 17, 0.5, 0.0);
+  c.text(title, 0.5 * (f.left + f.right), 20, 17, 0.5, 0.0);
 }
 
-void draw_legend(Canvas& c, const Frame& f, const std::vector<std::string>& labels,
-                 const std::vector<std::array<std::uint8_t, 3>>& colours, const std::vector<bool>& dashed, bool boxes) {
-  cairo_t* cr = c.cr;
-  cairo_set_font_size(cr, 13);
+double legend_width(Canvas& c, const std::vector<std::string>& labels) {
+  cairo_set_font_size(c.cr, 13);
   double wmax = 0;
-  for (const auto& l : labels) { cairo_text_extents_t e; cairo_text_extents(cr, l.c_str(), &e); wmax = std::max(wmax, e.x_advance); }
-  const double bw = wmax + 50, bh = 20.0 * labels.size() + 10;
-  const double x = f.right - bw - 10, y = f.top + 10;
+  for (const auto& l : labels) { cairo_text_extents_t e; cairo_text_extents(c.cr, l.c_str(), &e); wmax = std::max(wmax, e.x_advance); }
+  return wmax + 50;
+}
+
+// Legend box; inside the plot area's top right corner, or right of it when `outside`.
+void draw_legend(Canvas& c, const Frame& f, const std::vector<std::string>& labels,
+                 const std::vector<std::array<std::uint8_t, 3>>& colours, const std::vector<bool>& dashed, bool boxes,
+                 bool outside = false) {
+  cairo_t* cr = c.cr;
+  const double bw = legend_width(c, labels), bh = 20.0 * labels.size() + 10;
+  const double x = outside ? f.right + 15 : f.right - bw - 10, y = f.top + 10;
+  cairo_set_font_size(cr, 13);
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
   cairo_rectangle(cr, x, y, bw, bh);
   cairo_fill_preserve(cr);
@@ -154,10 +168,12 @@ void write_png(const LinePlot& p, const std::string& path) {
   if (p.y_from_zero) y0 = std::min(0.0, y0);
   if (!(x1 > x0)) { x0 -= 0.5; x1 += 0.5; }
   if (!(y1 > y0)) y1 = y0 + 1;
-  y1 += 0.05 * (y1 - y0);
-  const auto xt = nice_ticks(x0, x1), yt = nice_ticks(y0, y1);
+  y1 = p.y_max ? *p.y_max : y1 + 0.05 * (y1 - y0);
+  const auto xt = nice_ticks(x0, x1), yt = covering_ticks(y0, y1);
+  std::vector<std::string> labels;
+  for (const auto& s : p.series) labels.push_back(s.label);
   Frame f;
-  f.right = p.width_px - 30;
+  f.right = p.width_px - 25 - legend_width(c, labels);
   f.bottom = p.height_px - 70;
   f.x0 = std::min(x0, xt.front()); f.x1 = std::max(x1, xt.back());
   f.y0 = std::min(y0, yt.front()); f.y1 = std::max(y1, yt.back());
@@ -166,7 +182,6 @@ void write_png(const LinePlot& p, const std::string& path) {
   cairo_save(cr);
   cairo_rectangle(cr, f.left, f.top, f.right - f.left, f.bottom - f.top);
   cairo_clip(cr);
-  std::vector<std::string> labels;
   std::vector<std::array<std::uint8_t, 3>> colours;
   std::vector<bool> dashed;
   for (const auto& s : p.series) {
@@ -190,12 +205,11 @@ void write_png(const LinePlot& p, const std::string& path) {
           cairo_arc(cr, f.px(s.x[i]), f.py(s.y[i]), 3.5, 0, 2 * M_PI);
           cairo_fill(cr);
         }
-    labels.push_back(s.label);
     colours.push_back(s.colour);
     dashed.push_back(s.dashed);
   }
   cairo_restore(cr);
-  draw_legend(c, f, labels, colours, dashed, false);
+  draw_legend(c, f, labels, colours, dashed, false, true);
   c.save(path);
 }
 
@@ -205,7 +219,7 @@ void write_png(const BarChart& b, const std::string& path) {
   for (const auto& g : b.groups) for (double v : g.values) if (std::isfinite(v)) y1 = std::max(y1, v);
   if (!(y1 > 0)) y1 = 1;
   y1 *= 1.25;   // room for the legend
-  const auto yt = nice_ticks(0, y1);
+  const auto yt = covering_ticks(0, y1);
   Frame f;
   f.right = b.width_px - 30;
   f.bottom = b.height_px - 90;

@@ -1,9 +1,11 @@
 #pragma once
 // Plots as PNG files, drawn with cairo: line charts (indices against time, Fig. 9; never-wall
 // curves, Fig. 10) and grouped bar charts (FLSI and GSI per configuration, Figs. 4 and 5).
-// Axes with ticks and numbers, axis titles with units, a legend, a title.
+// Axes with ticks and numbers, axis titles with units, a legend (right of a line plot's area,
+// inside a bar chart's), a title.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,8 @@ struct LinePlot {
   std::string y_label;
   std::vector<PlotSeries> series;
   bool y_from_zero = true;             // y axis starts at 0 (indices, shares)
-  int width_px = 900, height_px = 600;
+  std::optional<double> y_max;         // fixed top of the y axis (1 for shares); else from data
+  int width_px = 1100, height_px = 600;
 };
 
 struct BarGroup {

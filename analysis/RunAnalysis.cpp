@@ -156,11 +156,11 @@ nlohmann::json summary_json(const SeriesResult& r) {
   for (int i = 0; i < 4; ++i) {
     k[names[i]] = g[i]->cells_counted;
     occ[names[i]] = g[i]->cells_occupied;
-    thr[names[i]] = g[i]->threshold_beads;
+    thr[names[i]] = g[i]->threshold_volume_m3;
   }
   j["K"] = k;
   j["cells_occupied"] = occ;
-  j["threshold_beads"] = thr;
+  j["threshold_volume_m3"] = thr;
   return j;
 }
 
@@ -198,6 +198,7 @@ std::vector<std::string> write_report(const SeriesResult& r, const std::string& 
   nw.title = "Beads never yet in contact with the peripheral wall, " + r.label;
   nw.x_label = "time (s)";
   nw.y_label = "share of the class never at the wall (-)";
+  nw.y_max = 1.0;
   for (std::size_t c = 0; c < r.classes.size(); ++c) {
     const auto& k = r.classes[c];
     char lab[128];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace tumble::analysis {
 
@@ -35,6 +36,7 @@ GridCounts grid_counts(const Snapshot& s, Layer layer, int cells_per_side) {
   g.cell_size_m = side / cells_per_side;
   g.beads.assign(static_cast<std::size_t>(cells_per_side) * cells_per_side, 0);
   g.index_beads.assign(g.beads.size(), 0);
+  g.volume_m3.assign(g.beads.size(), 0.0);
   if (!(side > 0) || cells_per_side < 1) return g;
   const LayerSlab slab = layer_slab(layer, s.drum.depth_m, layer_thickness(s));
   const double lo = -0.5 * side;
@@ -51,18 +53,20 @@ GridCounts grid_counts(const Snapshot& s, Layer layer, int cells_per_side) {
     const std::size_t c = static_cast<std::size_t>(iy) * cells_per_side + ix;
     ++g.beads[c];
     g.index_beads[c] += (s.cls[i] == s.index_class);
+    g.volume_m3[c] += 4.0 / 3.0 * std::numbers::pi * s.radius[i] * s.radius[i] * s.radius[i];
   }
   return g;
 }
 
 std::vector<bool> counted_cells(const GridCounts& counts, const SegregationSettings& settings,
-                                int* threshold_beads) {
-  const int n_max = counts.beads.empty() ? 0 : *std::max_element(counts.beads.begin(), counts.beads.end());
-  const int thr = std::max(settings.min_beads,
-                           static_cast<int>(std::ceil(settings.min_fill_fraction * n_max - 1e-9)));
-  if (threshold_beads) *threshold_beads = thr;
+                                double* threshold_volume_m3) {
+  const double v_max = counts.volume_m3.empty() ? 0 : *std::max_element(counts.volume_m3.begin(), counts.volume_m3.end());
+  // Relative tolerance: a cell of exactly half a full cell's beads counts despite rounding.
+  const double thr = settings.min_fill_fraction * v_max * (1 - 1e-12);
+  if (threshold_volume_m3) *threshold_volume_m3 = settings.min_fill_fraction * v_max;
   std::vector<bool> use(counts.beads.size());
-  for (std::size_t c = 0; c < use.size(); ++c) use[c] = counts.beads[c] > 0 && counts.beads[c] >= thr;
+  for (std::size_t c = 0; c < use.size(); ++c)
+    use[c] = counts.beads[c] > 0 && counts.beads[c] >= settings.min_beads && counts.volume_m3[c] >= thr;
   return use;
 }
 
@@ -70,7 +74,7 @@ SegregationResult segregation_index(const GridCounts& counts, double mean_fracti
                                     const SegregationSettings& settings) {
   SegregationResult r;
   r.mean_fraction = mean_fraction;
-  const std::vector<bool> use = counted_cells(counts, settings, &r.threshold_beads);
+  const std::vector<bool> use = counted_cells(counts, settings, &r.threshold_volume_m3);
   double sum = 0;
   for (std::size_t c = 0; c < use.size(); ++c) {
     if (counts.beads[c] > 0) ++r.cells_occupied;

@@ -12,12 +12,14 @@
 // goes to the last cell; beads outside the frame are ignored. GSI cells span the whole depth;
 // FLSI / CLSI / RLSI cells span one layer slab (scenes/Layer.hpp).
 //
-// Rule for empty and part-filled cells (docs/analysis.md): a cell counts when it holds
-//   n_i >= max(min_beads, ceil(min_fill_fraction * n_max))
-// beads, n_max the largest count of any cell of the same grid and layer (a full cell). Empty
-// cells lie outside the bed and say nothing about mixing; part-filled cells on the free
-// surface and the wall hold few beads, so their C_i carries binomial noise of variance
-// C(1-C)/n_i that would swamp the segregation signal. K = number of counted cells.
+// Rule for empty and part-filled cells (docs/analysis.md): a cell counts when its bead solid
+// volume V_i (sum of 4/3 pi r^3 of the beads it holds) is at least min_fill_fraction * V_max,
+// V_max the largest of any cell of the same grid and layer (a full cell), and it holds at least
+// min_beads beads. Empty cells lie outside the bed and say nothing about mixing; part-filled
+// cells on the free surface and the wall hold few beads, so their C_i carries binomial noise of
+// variance C(1-C)/n_i that would swamp the segregation signal. Volume, not count, measures the
+// fill: a full cell of 3 mm beads holds (3/2)^3 = 3.4 times fewer beads than one of 2 mm beads,
+// and must count in a segregated bed. K = number of counted cells.
 #include "scenes/Layer.hpp"
 #include "scenes/Snapshot.hpp"
 
@@ -27,7 +29,7 @@ namespace tumble::analysis {
 
 struct SegregationSettings {
   int grid_cells = 20;               // N, cells per side of the frame (paper: 20 -> K <= 400)
-  double min_fill_fraction = 0.5;    // a cell counts from this share of n_max beads, [0, 1]
+  double min_fill_fraction = 0.5;    // a cell counts from this share of V_max, [0, 1]
   int min_beads = 4;                 // and never with fewer beads than this, >= 1
 };
 
@@ -38,13 +40,14 @@ struct GridCounts {
   double cell_size_m = 0;            // m, side of one cell
   std::vector<int> beads;            // beads per cell
   std::vector<int> index_beads;      // index-class beads per cell
+  std::vector<double> volume_m3;     // m^3, bead solid volume per cell
 };
 
 struct SegregationResult {
   double si = 0;               // Eq. 4, dimensionless; NaN when K < 2
   int cells_counted = 0;       // K
   int cells_occupied = 0;      // cells holding at least one bead
-  int threshold_beads = 0;     // beads a cell needed to count
+  double threshold_volume_m3 = 0;  // m^3, bead volume a cell needed to count
   double mean_fraction = 0;    // <C>, index-class number fraction of the whole bed
   double mean_beads_per_cell = 0;  // over the K counted cells
   long beads_counted = 0;      // beads in the counted cells
@@ -60,9 +63,9 @@ double layer_fraction(const Snapshot& s, Layer layer);
 // Counts the beads of `layer` (Layer::Whole: whole depth) on the N x N grid.
 GridCounts grid_counts(const Snapshot& s, Layer layer, int cells_per_side);
 
-// Which cells count under the rule above (same order as counts.beads), and the threshold.
+// Which cells count under the rule above (same order as counts.beads), and the volume threshold.
 std::vector<bool> counted_cells(const GridCounts& counts, const SegregationSettings& settings,
-                                int* threshold_beads = nullptr);
+                                double* threshold_volume_m3 = nullptr);
 
 // Eq. 4 from cell counts and <C>.
 SegregationResult segregation_index(const GridCounts& counts, double mean_fraction,

@@ -160,7 +160,7 @@ const tumble::cli::RegisterCommand reg([](CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("analyze", "Segregation indices, angle of repose, wall history and plots of a run or dump");
   cmd->add_option("inputs", args->inputs, "RUN_DIR (with snapshots/), a snapshot file, a LAMMPS/LIGGGHTS dump or an EDEM CSV")->required();
   cmd->add_option("--grid", args->grid, "cells per side of the index grid (default 20)");
-  cmd->add_option("--min-fill", args->min_fill, "a cell counts from this share of the fullest cell's beads (default 0.5)");
+  cmd->add_option("--min-fill", args->min_fill, "a cell counts from this share of the fullest cell's bead volume (default 0.5)");
   cmd->add_option("--min-beads", args->min_beads, "and from at least this many beads (default 4)");
   cmd->add_flag("--json", args->json, "print summary.json to standard output");
   cmd->add_option("--out", args->out, "output folder (default RUN_DIR/analysis, DUMP.analysis, or analysis-compare)");

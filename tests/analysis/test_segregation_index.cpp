@@ -31,29 +31,52 @@ void fill_cells(Snapshot& s, int ix0, int ix1, int iy0, int iy1, int per_side,
                      -0.15 + (iy + (b + 0.5) / per_side) * h, z);
 }
 
+// Bi-density-like bed: both classes 2 mm, so bead volume is proportional to bead count.
+void same_size(Snapshot& s) {
+  for (auto& c : s.classes) c.diameter_m = 0.002;
+  for (auto& r : s.radius) r = 0.001;
+}
+
 }  // namespace
 
 TEST(SegregationIndex, SplitHalvesGiveHalfTimesSqrtKOverKMinus1) {
   Snapshot s = empty_drum();
-  // 8 x 6 cells symmetric about x = 0, left half small (index), right half large: 50/50.
+  // 8 x 6 cells symmetric about x = 0, left half index class, right half the other: 50/50.
   fill_cells(s, 6, 14, 4, 10, 3, {-0.015, 0.0, 0.015}, [](int ix) { return ix < 10 ? 0 : 1; });
+  same_size(s);
   const auto r = segregation_index(s, Layer::Whole, SegregationSettings{});
   ASSERT_EQ(r.cells_counted, 48);
   EXPECT_DOUBLE_EQ(r.mean_fraction, 0.5);
   EXPECT_NEAR(r.si, 0.5 * std::sqrt(48.0 / 47.0), 1e-12);
 }
 
-TEST(SegregationIndex, SplitBedAtPaperFractionGivesBoundOfTable) {
-  // Bi-size-like: a split bed whose index-class number fraction is 0.75 (6 of 8 columns).
+TEST(SegregationIndex, BiSizeBedSplitByVolumeGivesPaperBound057) {
+  // Half the cells full of 2 mm beads (27 each), half full of 3 mm beads (8 each): the same
+  // solid volume per cell, so every cell counts, and <C> = 27/35 = 0.77 by number.
+  Snapshot s = empty_drum();
+  fill_cells(s, 6, 10, 4, 10, 3, {-0.01, 0.0, 0.01}, [](int) { return 0; });
+  fill_cells(s, 10, 14, 4, 10, 2, {-0.01, 0.01}, [](int) { return 1; });
+  const auto r = segregation_index(s, Layer::Whole, SegregationSettings{});
+  ASSERT_EQ(r.cells_counted, 48);
+  const double p = 27.0 / 35.0, k = 48;
+  EXPECT_NEAR(r.mean_fraction, p, 1e-15);
+  const double expect = std::sqrt((0.5 * k * (1 - p) * (1 - p) + 0.5 * k * p * p) / (k - 1));
+  EXPECT_NEAR(r.si, expect, 1e-12);
+  EXPECT_NEAR(r.si, 0.57, 0.01);
+}
+
+TEST(SegregationIndex, SplitBedAtThreeQuartersByNumber) {
+  // Same-size beads, 6 of 8 columns index class: p = 0.75.
   Snapshot s = empty_drum();
   fill_cells(s, 6, 14, 4, 10, 3, {0.0}, [](int ix) { return ix < 12 ? 0 : 1; });
+  same_size(s);
   const auto r = segregation_index(s, Layer::Whole, SegregationSettings{});
   const double p = 0.75, k = 48;
   // K p cells at C = 1 and K (1-p) at C = 0: sum = K p (1-p), SI = sqrt(p(1-p) K/(K-1)).
   EXPECT_NEAR(r.si, std::sqrt(p * (1 - p) * k / (k - 1)), 1e-12);
 }
 
-TEST(SegregationIndex, PartFilledCellsBelowHalfOfFullAreNotCounted) {
+TEST(SegregationIndex, PartFilledCellsBelowHalfOfFullVolumeAreNotCounted) {
   Snapshot s = empty_drum();
   fill_cells(s, 6, 14, 4, 10, 4, {0.0}, [](int ix) { return ix < 10 ? 0 : 1; });  // 16 per cell
   // Surface cells: one with 8 beads (= 0.5 * 16, counts), one with 7 (does not), one with 1.
@@ -61,8 +84,9 @@ TEST(SegregationIndex, PartFilledCellsBelowHalfOfFullAreNotCounted) {
   for (int k = 0; k < 8; ++k) add_bead(s, 1, -0.15 + 6.5 * h, -0.15 + 10.1 * h + k * 1e-4, 0);
   for (int k = 0; k < 7; ++k) add_bead(s, 1, -0.15 + 7.5 * h, -0.15 + 10.1 * h + k * 1e-4, 0);
   add_bead(s, 0, -0.15 + 8.5 * h, -0.15 + 10.5 * h, 0);
+  same_size(s);
   const auto r = segregation_index(s, Layer::Whole, SegregationSettings{});
-  EXPECT_EQ(r.threshold_beads, 8);
+  EXPECT_NEAR(r.threshold_volume_m3, 8 * 4.0 / 3.0 * M_PI * 1e-9, 1e-20);
   EXPECT_EQ(r.cells_occupied, 51);
   EXPECT_EQ(r.cells_counted, 49);
   // Eq. 4 by hand on the counted cells, <C> over all beads (including excluded cells).
@@ -125,9 +149,21 @@ TEST(SegregationIndex, RandomMixLiesInsideBinomialNoiseBand) {
   EXPECT_NEAR(all.fsb_front, 0.77, 0.02);
 }
 
+TEST(SegregationIndex, LargeBeadCellsOfAFullySegregatedBedStillCount) {
+  // Equal bead counts per cell: the 3 mm cells are 3.4 times fuller than the 2 mm ones, which
+  // (at 30 % of V_max) then hold less than half the largest volume and drop out.
+  Snapshot s = empty_drum();
+  fill_cells(s, 6, 14, 4, 10, 3, {0.0}, [](int ix) { return ix < 10 ? 0 : 1; });
+  EXPECT_EQ(segregation_index(s, Layer::Whole, SegregationSettings{}).cells_counted, 24);
+  SegregationSettings loose;
+  loose.min_fill_fraction = 0.25;
+  EXPECT_EQ(segregation_index(s, Layer::Whole, loose).cells_counted, 48);
+}
+
 TEST(SegregationIndex, LaceyIsZeroForFullySegregatedCells) {
   Snapshot s = empty_drum();
   fill_cells(s, 6, 14, 4, 10, 3, {0.0}, [](int ix) { return ix < 10 ? 0 : 1; });
+  same_size(s);
   const auto r = segregation_index(s, Layer::Whole, SegregationSettings{});
   // s^2 = K/(K-1) * p(1-p) is slightly above s0^2: Lacey just below 0.
   EXPECT_NEAR(lacey_index(r), 0.0, 0.03);
