@@ -2,6 +2,7 @@
 // What a contact law sees of one contact at one instant. Bodies 1 and 2; body 1 is always a
 // bead, body 2 a bead or a wall.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 
 namespace tumble {
 

@@ -1,0 +1,67 @@
+#pragma once
+// A scene made into a running simulation: the World with its drum bodies and beads, the
+// time step, settling, and snapshots. The library API that tumble run, tests and later
+// drivers (sweeps, diagnosis) call in-process.
+#include "engine/World.hpp"
+#include "scenes/SceneSettings.hpp"
+#include "scenes/Snapshot.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tumble {
+
+struct TimeStepChoice {
+  double time_step_s = 0;      // s, used
+  double rayleigh_s = 0;       // s, Rayleigh time step of the smallest bead
+  double hertz_time_s = 0;     // s, Hertz contact time at the largest expected impact speed
+  std::vector<std::string> warnings;
+};
+
+// Throws InputError when a fixed step exceeds the Rayleigh bound and force is not set.
+TimeStepChoice choose_time_step(const Scene& scene);
+
+class Simulation {
+ public:
+  // threads < 0: the scene's setting.
+  explicit Simulation(const Scene& scene, int threads = -1);
+
+  World& world() { return *world_; }
+  const World& world() const { return *world_; }
+  const Scene& scene() const { return scene_; }
+  const TimeStepChoice& time_step() const { return dt_; }
+  const std::vector<std::int64_t>& counts() const { return counts_; }
+
+  // Settling: steps with the drum at rest until the mean kinetic energy per bead falls below
+  // the threshold (after the minimum time) or the maximum time is reached; then starts the
+  // rotation. on_step is called after every step; a problem stops it and is returned.
+  struct SettleResult {
+    double time_s = 0;
+    double kinetic_energy_per_bead_j = 0;
+    bool converged = false;
+    StepProblem problem;
+  };
+  SettleResult settle(const std::function<void()>& on_step = {});
+  void start_rotation();  // at the current time (settle() calls it)
+
+  bool rotating() const { return rotation_started_; }
+  double rotation_start_s() const { return rotation_start_s_; }
+  double rotation_time_s() const { return rotation_started_ ? world_->time() - rotation_start_s_ : 0.0; }
+  double revolutions() const { return world_->drum_motion().revolutions(world_->time()); }
+  // Simulated time (since the run started) at which the scene's duration ends; needs the rotation started.
+  double end_time_s() const;
+
+  Snapshot snapshot(bool with_contacts = true) const;
+
+ private:
+  Scene scene_;
+  TimeStepChoice dt_;
+  std::vector<std::int64_t> counts_;
+  std::unique_ptr<World> world_;
+  bool rotation_started_ = false;
+  double rotation_start_s_ = 0;
+};
+
+}  // namespace tumble
