@@ -1,0 +1,125 @@
+// Scene files: the quickstart reads; bad files are refused naming the line and the key.
+#include "scenes/InputError.hpp"
+#include "scenes/SceneReader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+using namespace tumble;
+
+namespace {
+
+const std::string kScenes = std::string(TUMBLE_SOURCE_DIR) + "/scenes";
+
+// A valid scene (the quickstart's shape) with one line replaced.
+std::string scene_text(const std::string& from = "", const std::string& to = "") {
+  std::string t =
+      "name: t\n"
+      "include: paper-materials.yaml\n"
+      "drum:\n"
+      "  generate: {diameter_mm: 100, depth_mm: 15}\n"
+      "classes:\n"
+      "  - {name: small, diameter_mm: 2, material: CA}\n"
+      "  - {name: large, diameter_mm: 3, material: CA}\n"
+      "fill: {ratio: 0.125}\n"
+      "rotation: {speed_rpm: 15}\n"
+      "duration: {revolutions: 2}\n";
+  if (!from.empty()) {
+    const auto p = t.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    t.replace(p, from.size(), to);
+  }
+  return t;
+}
+
+InputError parse_error(const std::string& text) {
+  try {
+    parse_scene(text, "bad.yaml", kScenes);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return InputError("", 0, "", "");
+}
+
+}  // namespace
+
+TEST(SceneReader, QuickstartReads) {
+  const Scene s = read_scene(kScenes + "/quickstart.yaml");
+  EXPECT_EQ(s.name, "quickstart");
+  ASSERT_EQ(s.classes.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.classes[1].diameter_m, 0.003);
+  EXPECT_EQ(s.materials.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.pairs.get(s.material_index("CA"), s.material_index("glass")).sliding_friction, 0.2);
+  EXPECT_DOUBLE_EQ(s.drum.inner_diameter_m, 0.1);
+  EXPECT_TRUE(std::holds_alternative<ConstantDirectionalTorque>(s.model.rolling));
+}
+
+TEST(SceneReader, ValidTextParses) { EXPECT_NO_THROW(parse_scene(scene_text(), "ok.yaml", kScenes)); }
+
+TEST(SceneReader, UnknownKeyNamesLineAndKey) {
+  const InputError e = parse_error(scene_text("fill: {ratio: 0.125}", "fill: {ratio: 0.125, colour: red}"));
+  EXPECT_EQ(e.line(), 8);
+  EXPECT_EQ(e.key(), "fill.colour");
+  EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos);
+}
+
+TEST(SceneReader, NegativeDiameterNamesRange) {
+  const InputError e = parse_error(scene_text("diameter_mm: 2,", "diameter_mm: -2,"));
+  EXPECT_EQ(e.line(), 6);
+  EXPECT_EQ(e.key(), "classes[0].diameter_mm");
+  EXPECT_NE(std::string(e.what()).find("(0, 1000]"), std::string::npos) << e.what();
+}
+
+TEST(SceneReader, FillAboveOneIsRefused) {
+  const InputError e = parse_error(scene_text("ratio: 0.125", "ratio: 1.5"));
+  EXPECT_EQ(e.key(), "fill.ratio");
+  EXPECT_EQ(e.line(), 8);
+}
+
+TEST(SceneReader, MissingMeshNamesFile) {
+  const InputError e = parse_error(scene_text("  generate: {diameter_mm: 100, depth_mm: 15}",
+                                              "  mesh: {shell: nowhere.stl, front: f.stl, rear: r.stl}"));
+  EXPECT_EQ(e.key(), "drum.mesh.shell");
+  EXPECT_NE(std::string(e.what()).find("nowhere.stl"), std::string::npos);
+}
+
+TEST(SceneReader, OtherBadValues) {
+  EXPECT_EQ(parse_error(scene_text("speed_rpm: 15", "speed_rpm: fast")).key(), "rotation.speed_rpm");
+  EXPECT_EQ(parse_error(scene_text("material: CA}", "material: wood}")).key(), "classes[0].material");
+  EXPECT_EQ(parse_error(scene_text("duration: {revolutions: 2}", "duration: {}")).key(), "duration.revolutions");
+  EXPECT_EQ(parse_error(scene_text("name: t\n", "name: t\nseed: -4\n")).key(), "seed");
+  EXPECT_EQ(parse_error("drum: [unclosed\n").line(), 2);
+}
+
+TEST(SceneReader, MeshFilesFromAssetsResolveRelativeToScene) {
+  const std::string t = scene_text("  generate: {diameter_mm: 100, depth_mm: 15}",
+                                   "  mesh: {shell: ../assets/drum100/shell.stl, front: ../assets/drum100/front.stl, "
+                                   "rear: ../assets/drum100/rear.stl}");
+  const Scene s = parse_scene(t, "mesh.yaml", kScenes);
+  ASSERT_TRUE(s.drum.files.has_value());
+  EXPECT_TRUE(std::filesystem::exists(s.drum.files->shell));
+}
+
+TEST(SceneReader, TumbleRunExitsNonZeroNamingLineAndKey) {
+  const auto dir = std::filesystem::temp_directory_path() / "tumble_bad_scene";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(kScenes + "/paper-materials.yaml", dir / "paper-materials.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  {
+    std::ofstream f(dir / "bad.yaml");
+    f << scene_text("fill: {ratio: 0.125}", "fill: {ratio: 0.125, colour: red}");
+  }
+  const std::string log = (dir / "err.txt").string();
+  const int rc = std::system((std::string(TUMBLE_BINARY) + " run " + (dir / "bad.yaml").string() + " --out " +
+                              (dir / "out").string() + " 2> " + log).c_str());
+  EXPECT_NE(rc, 0);
+  std::ifstream in(log);
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(err.find("bad.yaml:8"), std::string::npos) << err;
+  EXPECT_NE(err.find("fill.colour"), std::string::npos) << err;
+}

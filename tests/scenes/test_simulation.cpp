@@ -1,0 +1,94 @@
+// The quickstart scene through the Simulation API: counts, time step, a settled bed.
+#include "contact/TimeStep.hpp"
+#include "scenes/BeadInsertion.hpp"
+#include "scenes/InputError.hpp"
+#include "scenes/SceneReader.hpp"
+#include "scenes/Simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace tumble;
+
+namespace {
+const std::string kScenes = std::string(TUMBLE_SOURCE_DIR) + "/scenes";
+}
+
+TEST(BeadCounts, HalfAndHalfBySolidVolumeMatchesBenchmarkBed) {
+  // 100 mm x 15 mm, fill 1/4 at packing 0.6: 625 beads of 3 mm and 2,109 of 2 mm.
+  Scene s = read_scene(kScenes + "/quickstart.yaml");
+  s.fill.ratio = 0.25;
+  const auto n = bead_counts(s);
+  EXPECT_EQ(n[0], 2109);
+  EXPECT_EQ(n[1], 625);
+}
+
+TEST(TimeStep, RayleighFractionOfSmallestBead) {
+  const Scene s = read_scene(kScenes + "/quickstart.yaml");
+  const TimeStepChoice c = choose_time_step(s);
+  EXPECT_NEAR(c.rayleigh_s, 1.19e-4, 0.01e-4);  // CONTACT.md: about 1.19e-4 s for CA 2 mm
+  EXPECT_NEAR(c.time_step_s, 0.4 * c.rayleigh_s, 1e-12);
+}
+
+TEST(TimeStep, FixedStepAboveRayleighIsRefusedUnlessForced) {
+  Scene s = read_scene(kScenes + "/quickstart.yaml");
+  s.time_step.fixed_s = 2e-4;
+  EXPECT_THROW(choose_time_step(s), InputError);
+  s.time_step.force = true;
+  EXPECT_NO_THROW(choose_time_step(s));
+}
+
+TEST(Insertion, SameSeedSameBedOtherSeedOther) {
+  const Scene s = read_scene(kScenes + "/quickstart.yaml");
+  const auto a = insert_beads(s, {}), b = insert_beads(s, {});
+  Scene t = s;
+  t.seed = 2;
+  const auto c = insert_beads(t, {});
+  ASSERT_EQ(a.size(), b.size());
+  bool same = true, differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    same = same && a[i].position == b[i].position && a[i].cls == b[i].cls;
+    differs = differs || a[i].cls != c[i].cls;
+  }
+  EXPECT_TRUE(same);
+  EXPECT_TRUE(differs);
+}
+
+TEST(Insertion, SideBySidePutsFirstClassOnTheLeft) {
+  Scene s = read_scene(kScenes + "/quickstart.yaml");
+  s.fill.initial = InitialState::SideBySide;
+  const auto beads = insert_beads(s, {});
+  double max_x0 = -1, min_x1 = 1;
+  for (const auto& b : beads) {
+    if (b.cls == 0) max_x0 = std::max(max_x0, b.position.x());
+    else min_x1 = std::min(min_x1, b.position.x());
+  }
+  EXPECT_LT(max_x0, min_x1 + 0.003);  // split by a vertical plane (within the lattice jitter)
+}
+
+TEST(Insertion, DrumTooSmallIsRefused) {
+  Scene s = read_scene(kScenes + "/quickstart.yaml");
+  s.fill.ratio.reset();
+  s.fill.counts = {100000, 100000};
+  EXPECT_THROW(insert_beads(s, {}), InputError);
+}
+
+TEST(Settling, QuickstartBedSettlesWithSmallOverlapAndNoBeadOutside) {
+  const Scene s = read_scene(kScenes + "/quickstart.yaml");
+  Simulation sim(s);
+  const auto r = sim.settle();
+  ASSERT_FALSE(r.problem) << r.problem.message;
+  EXPECT_TRUE(r.converged);
+  const World& w = sim.world();
+  // max_overlap_ratio is over the smaller bead's diameter; the small diameter is 2 mm.
+  EXPECT_LT(w.diagnostics().max_overlap_ratio, 0.01);
+  EXPECT_EQ(w.diagnostics().beads_lost, 0);
+  const double R = 0.05, H = 0.0075;
+  for (std::size_t i = 0; i < w.beads().size(); ++i) {
+    const auto& x = w.beads().x[i];
+    EXPECT_LT(std::hypot(x.x(), x.y()), R);
+    EXPECT_LT(std::abs(x.z()), H);
+  }
+  EXPECT_TRUE(sim.rotating());
+}
