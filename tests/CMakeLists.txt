@@ -12,6 +12,6 @@ foreach(module contact engine scenes render analysis)
     endif()
     add_dependencies(test_${module} tumble)   # some tests drive the real program
     target_compile_definitions(test_${module} PRIVATE TUMBLE_BINARY="$<TARGET_FILE:tumble>")
-    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")  # ctest runs tests side by side; tests that need 2 threads set them
   endif()
 endforeach()
