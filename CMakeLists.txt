@@ -62,6 +62,7 @@ add_subdirectory(scenes)
 add_subdirectory(render)
 add_subdirectory(analysis)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 if(TUMBLE_BUILD_TESTS)
   enable_testing()

@@ -45,6 +45,8 @@ World::World(const WorldSettings& settings, std::vector<Material> materials, Pai
 }
 
 World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
 
 int World::add_wall(const WallBody& body, const TriangleMesh& mesh) {
   if (body.material < 0 || static_cast<std::size_t>(body.material) >= materials_.size())
@@ -252,6 +254,7 @@ void World::accumulate_forces() {
     for (int e = pairs_.bead_start[i]; e < pairs_.bead_start[i + 1]; ++e) {
       const int entry = pairs_.bead_entry[e];
       const int k = entry >> 1;
+      if (!pairs_.touching[k]) continue;  // sums over touching contacts only, in sorted order
       if (entry & 1) {
         f -= pairs_.force_on_i[k];
         t += pairs_.torque_on_j[k];
@@ -261,6 +264,7 @@ void World::accumulate_forces() {
       }
     }
     for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
+      if (!walls_.touching[k]) continue;
       f += walls_.force[k];
       t += walls_.torque[k];
       if (walls_.touching[k] && wall_bodies_[walls_.pair[k].second].peripheral &&

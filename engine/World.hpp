@@ -17,6 +17,7 @@
 #include "engine/ContactLists.hpp"
 #include "engine/DrumMotion.hpp"
 #include "engine/WorldSettings.hpp"
+#include "engine/WorldState.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -61,6 +62,8 @@ class World {
  public:
   World(const WorldSettings& settings, std::vector<Material> materials, PairTable pairs);
   ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
 
   int add_wall(const WallBody& body, const TriangleMesh& mesh);
   void add_bead(const BeadSpec& bead);
@@ -95,6 +98,11 @@ class World {
   const WallCandidateList& wall_candidates() const { return walls_; }
   const std::vector<std::int64_t>& lost_bead_ids() const { return lost_ids_; }
   void request_rebuild() { rebuild_needed_ = true; }
+
+  // Checkpoints: the full dynamic state. import_state needs a World built the same way
+  // (same materials, walls and settings); it throws std::invalid_argument otherwise.
+  WorldState export_state() const;
+  void import_state(const WorldState& state);
 
  private:
   struct PairCoefficients {

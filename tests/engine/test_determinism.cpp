@@ -12,8 +12,7 @@ using namespace tumble::test;
 
 namespace {
 
-BeadState run(int threads, int steps) {
-  omp_set_num_threads(threads);
+World make_drum_world() {
   World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0});
   w.add_wall({"shell", 1, true, WallShape::TriangleMesh}, cylinder_mesh(0.02, 0.01, 64));
   std::mt19937_64 rng(3);
@@ -26,6 +25,12 @@ BeadState run(int threads, int steps) {
   DrumMotion m;
   m.speed_rpm = 30;
   w.set_drum_motion(m);
+  return w;
+}
+
+BeadState run(int threads, int steps) {
+  omp_set_num_threads(threads);
+  World w = make_drum_world();
   for (int s = 0; s < steps; ++s) EXPECT_FALSE(w.step());
   EXPECT_GT(w.diagnostics().bead_contacts, 50);  // a dense, colliding bed
   return w.beads();
@@ -46,4 +51,19 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalPositionsAfter1000Steps) {
   EXPECT_TRUE(same_bits(one.x, two.x));
   EXPECT_TRUE(same_bits(one.v, two.v));
   EXPECT_TRUE(same_bits(one.w, two.w));
+}
+
+TEST(Determinism, RestoredStateContinuesBitForBit) {
+  omp_set_num_threads(2);
+  const BeadState straight = run(2, 1000);
+  World first = make_drum_world();
+  for (int s = 0; s < 400; ++s) ASSERT_FALSE(first.step());
+  const WorldState saved = first.export_state();
+  World second = make_drum_world();
+  second.import_state(saved);
+  EXPECT_EQ(second.step_count(), 400);
+  for (int s = 0; s < 600; ++s) ASSERT_FALSE(second.step());
+  EXPECT_TRUE(same_bits(straight.x, second.beads().x));
+  EXPECT_TRUE(same_bits(straight.v, second.beads().v));
+  EXPECT_TRUE(same_bits(straight.w, second.beads().w));
 }

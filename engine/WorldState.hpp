@@ -1,0 +1,33 @@
+#pragma once
+// Everything that makes a World continue exactly as it would have: bead state (forces and
+// torques included: they feed the next half kick), contact history, prescribed motion, time,
+// step counter and bookkeeping. Restoring it into a World built from the same scene gives a
+// bit-identical continuation (the candidate lists are rebuilt; their content does not change
+// any sum, which runs over touching contacts in sorted order).
+#include "engine/BeadState.hpp"
+#include "engine/ContactLists.hpp"
+#include "engine/DrumMotion.hpp"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace tumble {
+
+struct WorldState {
+  double time_s = 0;
+  std::int64_t step = 0;
+  DrumMotion motion;
+  BeadState beads;
+  // Touching bead pairs (bead indices, sorted) and their history.
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<ContactHistory> pair_history;
+  // Bead-wall candidates with at least one active slot, sorted by (bead, body).
+  std::vector<std::pair<int, int>> walls;
+  std::vector<std::array<WallContactSlot, WallCandidateList::kSlots>> wall_slots;
+  std::vector<std::int64_t> lost_ids;
+  double last_max_overlap = 0;
+  std::int64_t rebuilds = 0;
+};
+
+}  // namespace tumble
