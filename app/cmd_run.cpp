@@ -1,14 +1,34 @@
 // tumble run SCENE --out DIR [--threads N] [--until SECONDS]
+// tumble run --resume DIR [SCENE] [--threads N] [--until SECONDS]
+// SIGINT and SIGTERM write a checkpoint at the end of the current step and exit with 128 + signal.
 #include "app/Command.hpp"
 #include "scenes/RunFolder.hpp"
 #include "scenes/SceneReader.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <memory>
 
 namespace {
+
+std::atomic<int> g_stop{0};  // the signal that asked the run to stop
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void on_stop_signal(int sig) { g_stop.store(sig); }
+
+// SA_RESETHAND: a second signal while the checkpoint is written kills at once (the checkpoint
+// is written to a temporary file and renamed, so nothing is torn).
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 std::string clock_text(double s) {
   char buf[32];
@@ -20,23 +40,28 @@ std::string clock_text(double s) {
 struct RunArgs {
   std::string scene;
   std::string out;
+  std::string resume;
   int threads = -1;
   double until = -1;
 };
 
 const tumble::cli::RegisterCommand reg([](CLI::App& app, int& status) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand("run", "Run a scene file: settle, rotate, write snapshots and a time series");
-  cmd->add_option("scene", args->scene, "scene file (YAML, docs/scene-format.md)")->required();
-  cmd->add_option("--out", args->out, "output folder (created)")->required();
+  CLI::App* cmd = app.add_subcommand("run", "Run a scene file: settle, rotate, write snapshots, a time series and checkpoints");
+  cmd->add_option("scene", args->scene, "scene file (YAML, docs/scene-format.md); with --resume: instead of the one recorded in the checkpoint");
+  CLI::Option* out = cmd->add_option("--out", args->out, "output folder (created)");
+  CLI::Option* resume = cmd->add_option("--resume", args->resume, "continue the run in this folder from its checkpoint");
+  out->excludes(resume);
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: the scene's, else all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--until", args->until, "stop at this simulated time, s since the start")->check(CLI::PositiveNumber);
   cmd->callback([args, &status]() {
-    const tumble::Scene scene = tumble::read_scene(args->scene);
+    if (args->resume.empty() && (args->out.empty() || args->scene.empty()))
+      throw CLI::ValidationError("run", "give SCENE --out DIR, or --resume DIR");
     tumble::RunOptions opt;
-    opt.out_dir = args->out;
+    opt.out_dir = args->resume.empty() ? args->out : args->resume;
     opt.threads = args->threads;
     opt.until_s = args->until;
+    opt.stop = &g_stop;
     const bool tty = ::isatty(STDERR_FILENO);
     opt.log = [tty](const std::string& line) { std::fprintf(stderr, "%s%s\n", tty ? "\r\033[K" : "", line.c_str()); };
     auto reports = std::make_shared<long>(0);
@@ -54,9 +79,11 @@ const tumble::cli::RegisterCommand reg([](CLI::App& app, int& status) {
         std::fprintf(stderr, "%s\n", buf);
       }
     };
-    const tumble::RunOutcome r = tumble::run_scene(scene, opt);
+    install_stop_handlers();
+    const tumble::RunOutcome r = args->resume.empty() ? tumble::run_scene(tumble::read_scene(args->scene), opt)
+                                                      : tumble::resume_run(opt, args->scene);
     if (tty) std::fprintf(stderr, "\n");
-    status = r.ok ? 0 : 1;
+    status = r.stopped_by_signal ? 128 + r.stopped_by_signal : r.ok ? 0 : 1;
   });
 });
 

@@ -4,6 +4,7 @@
 // snapshots/snap_NNNNNN.txt (+ vtk/snap_NNNNNN.vtk) every output interval.
 #include "scenes/SceneSettings.hpp"
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -26,6 +27,9 @@ struct RunOptions {
   double until_s = -1;           // stop at this simulated time (s since start); < 0: scene duration
   std::function<void(const RunProgress&)> progress;  // called about once a second
   std::function<void(const std::string&)> log;       // extra sink for log lines (besides run.log)
+  // Set (to the signal number) by a signal handler: the run writes a checkpoint at the end of
+  // the current step and returns with stopped_by_signal. Lock-free, so async-signal-safe.
+  const std::atomic<int>* stop = nullptr;
 };
 
 struct RunOutcome {
@@ -37,11 +41,23 @@ struct RunOutcome {
   std::int64_t beads_lost = 0;
   double wall_seconds = 0;
   double particle_steps_per_second = 0;
+  int checkpoints = 0;          // written by this call
+  int stopped_by_signal = 0;    // the signal that stopped it (a checkpoint was written), or 0
+  bool resumed = false;
 };
 
 // Throws InputError for bad scenes and std::runtime_error (naming the path) when the folder
 // cannot be written. A run that fails (NaN, overlap) returns ok = false after writing the
 // last good snapshot and a snapshot of the failing state (failed_step_N.txt).
+// Checkpoints (docs/reliability.md): DIR/checkpoint.bin every output.checkpoint_interval_s of
+// simulated time and every output.checkpoint_wall_interval_s of wall time, at a stop, and at the end.
 RunOutcome run_scene(const Scene& scene, const RunOptions& options);
+
+// Continues the run in options.out_dir from its checkpoint (checkpoint.bin, else
+// checkpoint.prev.bin): timeseries.csv is cut back to its length at the checkpoint and
+// appended to, run.log appended to, the snapshot numbering continued. The scene is read from
+// scene_path, or when empty from the scene file recorded in the checkpoint; it must be the
+// same scene and Tumble version (else InputError). The result equals the uninterrupted run's bit for bit.
+RunOutcome resume_run(const RunOptions& options, const std::string& scene_path = "");
 
 }  // namespace tumble

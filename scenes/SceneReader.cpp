@@ -178,7 +178,8 @@ std::optional<Section> find_section(const std::vector<Source>& sources, const st
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& file, const std::string& base_dir) {
+namespace {
+Scene parse_scene_text(const std::string& text, const std::string& file, const std::string& base_dir) {
   Scene scene;
   scene.file = file;
   std::vector<Source> sources;
@@ -439,16 +440,32 @@ Scene parse_scene(const std::string& text, const std::string& file, const std::s
   }
   if (top.has("output")) {
     const Section o = top.sub("output");
-    o.allow_only({"snapshot_interval_s", "timeseries_interval_s", "vtk", "contacts"});
+    o.allow_only({"snapshot_interval_s", "timeseries_interval_s", "vtk", "contacts", "checkpoint_interval_s",
+                  "checkpoint_wall_interval_s"});
     scene.output.snapshot_interval_s = o.number_or("snapshot_interval_s", 1.0, 0, 1e6, true, false, "s");
     scene.output.timeseries_interval_s = o.number_or("timeseries_interval_s", 0.05, 0, 1e6, true, false, "s");
     scene.output.vtk = o.boolean("vtk", true);
     scene.output.contacts = o.boolean("contacts", true);
+    if (o.has("checkpoint_interval_s"))
+      scene.output.checkpoint_interval_s = o.number("checkpoint_interval_s", 0, 1e7, true, false, "s");
+    scene.output.checkpoint_wall_interval_s = o.number_or("checkpoint_wall_interval_s", 600, 0, 1e7, true, false, "s");
   }
   scene.skin_m = 1e-3 * top.number_or("skin_mm", 0.3, 0, 100, true, false, "mm");
   if (top.has("seed")) scene.seed = static_cast<std::uint64_t>(top.integer("seed", 0, std::numeric_limits<long long>::max()));
   if (top.has("threads")) scene.threads = static_cast<int>(top.integer("threads", 0, 1024));
   return scene;
+}
+}  // namespace
+
+// yaml-cpp throws more than ParserException: a key that is itself a list or map, or an
+// include entry that is not text, end in a conversion error. Those name the file too.
+Scene parse_scene(const std::string& text, const std::string& file, const std::string& base_dir) {
+  try {
+    return parse_scene_text(text, file, base_dir);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                     "unexpected YAML structure (a key or file name that is not a plain value?): " + e.msg);
+  }
 }
 
 Scene read_scene(const std::string& path) {

@@ -86,6 +86,8 @@ struct OutputSettings {
   double timeseries_interval_s = 0.05;  // s
   bool vtk = true;
   bool contacts = true;                 // bead-bead contact list in snapshots
+  std::optional<double> checkpoint_interval_s;  // s of simulated time between checkpoints (none: by wall time only)
+  double checkpoint_wall_interval_s = 600;      // s of wall-clock time between checkpoints
 };
 
 struct Scene {

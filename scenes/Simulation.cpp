@@ -118,26 +118,39 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
 }
 
 Simulation::SettleResult Simulation::settle(const std::function<void()>& on_step) {
-  SettleResult r;
+  for (;;) {
+    const SettleStep s = settle_step();
+    if (s.stepped && on_step) on_step();
+    if (s.done || s.result.problem) return s.result;
+  }
+}
+
+Simulation::SettleStep Simulation::settle_step() {
+  SettleStep r;
   const SettlingSettings& s = scene_.settling;
   const double n = static_cast<double>(std::max<std::size_t>(1, world_->beads().size()));
   const auto check_every = std::max<std::int64_t>(1, static_cast<std::int64_t>(0.01 / dt_.time_step_s));
-  while (world_->time() < s.max_time_s) {
-    r.problem = world_->step();
-    if (on_step) on_step();
-    if (r.problem) return r;
+  if (world_->time() < s.max_time_s) {
+    r.stepped = true;
+    r.result.problem = world_->step();
+    if (r.result.problem) return r;
     if (world_->step_count() % check_every == 0 && world_->time() >= s.min_time_s) {
-      r.kinetic_energy_per_bead_j = world_->diagnostics().kinetic_energy_j / n;
-      if (r.kinetic_energy_per_bead_j < s.kinetic_energy_per_bead_j) {
-        r.converged = true;
-        break;
-      }
+      r.result.kinetic_energy_per_bead_j = world_->diagnostics().kinetic_energy_j / n;
+      r.result.converged = r.result.kinetic_energy_per_bead_j < s.kinetic_energy_per_bead_j;
     }
+    if (!r.result.converged) return r;
   }
-  r.kinetic_energy_per_bead_j = world_->diagnostics().kinetic_energy_j / n;
-  r.time_s = world_->time();
+  r.done = true;
+  r.result.kinetic_energy_per_bead_j = world_->diagnostics().kinetic_energy_j / n;
+  r.result.time_s = world_->time();
   start_rotation();
   return r;
+}
+
+void Simulation::restore(const WorldState& state, bool rotation_started, double rotation_start_s) {
+  world_->import_state(state);
+  rotation_started_ = rotation_started;
+  rotation_start_s_ = rotation_start_s;
 }
 
 void Simulation::start_rotation() {

@@ -44,6 +44,15 @@ class Simulation {
     StepProblem problem;
   };
   SettleResult settle(const std::function<void()>& on_step = {});
+  // One step of settle(), for drivers that stop between steps (checkpoints): steps unless the
+  // maximum time is reached, checks the threshold, and starts the rotation when done. A
+  // driver that calls it until done gets the state settle() gives.
+  struct SettleStep {
+    bool stepped = false;  // a step was taken
+    bool done = false;     // settling ended; the rotation has started
+    SettleResult result;   // when done (or a problem)
+  };
+  SettleStep settle_step();
   void start_rotation();  // at the current time (settle() calls it)
 
   bool rotating() const { return rotation_started_; }
@@ -54,6 +63,11 @@ class Simulation {
   double end_time_s() const;
 
   Snapshot snapshot(bool with_contacts = true) const;
+
+  // Puts the simulation back into a saved state (a checkpoint of the same scene): the
+  // world's state and the rotation state. Throws std::invalid_argument for a state that does
+  // not fit this world.
+  void restore(const WorldState& state, bool rotation_started, double rotation_start_s);
 
  private:
   Scene scene_;
