@@ -39,8 +39,10 @@ std::uint64_t position_hash(int threads) {
 }  // namespace
 
 TEST(DeterminismHash, OneAndTwoThreadsGiveTheRecordedPositionHash) {
+  const int threads_before = omp_get_max_threads();
   const std::uint64_t one = position_hash(1);
   const std::uint64_t two = position_hash(2);
+  omp_set_num_threads(threads_before);
   std::printf("position hash after %d steps: 0x%016" PRIx64 "ull (1 thread), 0x%016" PRIx64 "ull (2 threads)\n", kSteps, one, two);
   EXPECT_EQ(one, two) << "1 and 2 threads differ";
   EXPECT_EQ(one, kRecordedPositionHash) << "the engine's result changed; if intended, update kRecordedPositionHash (see above)";

@@ -67,18 +67,27 @@ TEST(CheckpointKill, TwentyFourRandomKillsThenResumeEqualsUninterruptedRun) {
   // Kill moments uniform in [0, run_s / 6]: a run survives, on average, a twelfth of its length
   // between kills, so at least 20 kills land before it completes.
   std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> delay(0.0, run_s / 6);
+  double max_delay = run_s / 6;
   const std::string out = dir + "/killed";
   int kills = 0, completed = 0;
-  for (int attempt = 0; attempt < 200 && kills < 24; ++attempt) {
+  for (int attempt = 0; attempt < 300 && kills < 24; ++attempt) {
     const pid_t pid = spawn(start_or_resume(scene, out));
     ASSERT_GT(pid, 0);
-    std::this_thread::sleep_for(std::chrono::duration<double>(delay(rng)));
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::uniform_real_distribution<double>(0, max_delay)(rng)));
     kill(pid, SIGKILL);
     const int status = wait_for(pid);
-    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ++kills;
-    else if (WIFEXITED(status) && WEXITSTATUS(status) == 0) ++completed;
-    else FAIL() << "unexpected status " << status;
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) {
+      ++kills;
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      // Finished before 24 kills (the machine got faster than when run_s was measured):
+      // start the chain again with shorter delays, so the kills counted are of one run.
+      ++completed;
+      fs::remove_all(out);
+      kills = 0;
+      max_delay /= 2;
+    } else {
+      FAIL() << "unexpected status " << status;
+    }
   }
   EXPECT_GE(kills, 20);
   // Resume to the end without further kills.
@@ -86,12 +95,12 @@ TEST(CheckpointKill, TwentyFourRandomKillsThenResumeEqualsUninterruptedRun) {
   const std::string last = final_snapshot(dir + "/straight");
   ASSERT_FALSE(last.empty());
   EXPECT_EQ(fs::path(final_snapshot(out)).filename(), fs::path(last).filename());
-  EXPECT_EQ(read_bytes(final_snapshot(out)), read_bytes(last)) << kills << " kills, " << completed << " completed";
+  EXPECT_EQ(read_bytes(final_snapshot(out)), read_bytes(last)) << kills << " kills";
   for (const auto& e : fs::directory_iterator(fs::path(dir + "/straight") / "snapshots"))
     EXPECT_EQ(read_bytes(out + "/snapshots/" + e.path().filename().string()), read_bytes(e.path().string())) << e.path();
   EXPECT_EQ(without_rebuilds(read_bytes(out + "/timeseries.csv")), without_rebuilds(read_bytes(dir + "/straight/timeseries.csv")));
   RecordProperty("kills", kills);
-  std::printf("uninterrupted run %.2f s wall; %d kills, %d runs completed before their kill\n", run_s, kills, completed);
+  std::printf("uninterrupted run %.2f s wall; %d kills of one run; %d restarts of the chain\n", run_s, kills, completed);
 }
 
 TEST(CheckpointKill, SigtermWritesACheckpointAndExits143ThenResumes) {
