@@ -63,7 +63,14 @@ std::vector<RawFrame> read_edem_frames(const std::string& path, const EdemColumn
     char* end = nullptr;
     const double v = std::strtod(f[k].c_str(), &end);
     if (f[k].empty() || *end != 0) throw InputError(path, line, cols.columns.at(q), "not a number: '" + f[k] + "'");
+    if (!std::isfinite(v)) throw InputError(path, line, cols.columns.at(q), "not a finite number: '" + f[k] + "'");
     return v;
+  };
+  auto whole = [&](const std::vector<std::string>& f, const char* q) {
+    const double v = number(f, q);
+    if (v != std::floor(v) || std::abs(v) >= 9.2e18)
+      throw InputError(path, line, cols.columns.at(q), "not a whole number: '" + f[at[q]] + "'");
+    return static_cast<std::int64_t>(v);
   };
   std::map<double, RawFrame> by_time;
   while (next()) {
@@ -74,7 +81,7 @@ std::vector<RawFrame> read_edem_frames(const std::string& path, const EdemColumn
     auto [it, fresh] = by_time.try_emplace(t);
     RawFrame& fr = it->second;
     if (fresh) { fr.line = line; if (at["time"] >= 0) fr.time_s = t; }
-    fr.id.push_back(static_cast<std::int64_t>(number(f, "id")));
+    fr.id.push_back(whole(f, "id"));
     fr.type.push_back(f[at["type"]]);
     const double rad = number(f, "radius"), dia = number(f, "diameter");
     fr.radius.push_back(std::isfinite(rad) ? rad : 0.5 * dia);

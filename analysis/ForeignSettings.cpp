@@ -60,6 +60,8 @@ void validate(const ForeignSettings& s) {
   if (std::abs(up.dot(axis_vector(s.axis))) > 0) throw InputError(f, 0, "drum.up", "up must be perpendicular to the drum axis");
   if (!(s.length_unit_m > 0)) throw InputError(f, 0, "length_unit_m", "must be > 0");
   if (s.timestep_s && !(*s.timestep_s > 0)) throw InputError(f, 0, "timestep_s", "must be > 0 s");
+  if (s.edem.header_line < 1 || s.edem.header_line > 1000000)
+    throw InputError(f, 0, "edem.header_line", "must be a line number in [1, 1e6]");
   std::set<std::string> types, names;
   for (const auto& c : s.classes) {
     if (!types.insert(c.type).second) throw InputError(f, 0, "classes", "type '" + c.type + "' given twice");
@@ -90,7 +92,8 @@ ForeignClass parse_class_spec(const std::string& text) {
   return c;
 }
 
-ForeignSettings load_foreign_settings(const std::string& path) {
+namespace {
+ForeignSettings load_settings_yaml(const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -170,6 +173,15 @@ ForeignSettings load_foreign_settings(const std::string& path) {
     }
   }
   return s;   // validated by the caller, after command-line overrides
+}
+}  // namespace
+
+ForeignSettings load_foreign_settings(const std::string& path) {
+  try {
+    return load_settings_yaml(path);
+  } catch (const YAML::Exception& e) {   // a key that is a list or map, a section of the wrong kind
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected YAML structure: " + e.msg);
+  }
 }
 
 }  // namespace tumble::analysis

@@ -2,6 +2,7 @@
 
 #include "scenes/InputError.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -40,7 +41,15 @@ double number(const std::string& t, const Lines& r, const std::string& key) {
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
   if (t.empty() || *end != 0) throw InputError(r.file, r.line, key, "not a number: '" + t + "'");
+  if (!std::isfinite(v)) throw InputError(r.file, r.line, key, "not a finite number: '" + t + "'");
   return v;
+}
+
+// An id or a step: a whole number that fits in 64 bits (a cast of anything else is undefined).
+std::int64_t whole(const std::string& t, const Lines& r, const std::string& key) {
+  const double v = number(t, r, key);
+  if (v != std::floor(v) || std::abs(v) >= 9.2e18) throw InputError(r.file, r.line, key, "not a whole number: '" + t + "'");
+  return static_cast<std::int64_t>(v);
 }
 
 bool starts(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
@@ -74,7 +83,7 @@ std::vector<RawFrame> read_lammps_frames(const std::string& path) {
       cur = RawFrame{};
       cur.line = r.line;
       r.need("TIMESTEP");
-      cur.step = static_cast<std::int64_t>(number(words(r.text).empty() ? "" : words(r.text)[0], r, "TIMESTEP"));
+      cur.step = whole(words(r.text).empty() ? "" : words(r.text)[0], r, "TIMESTEP");
       have_step = true;
       natoms = -1;
     } else if (w[0] == "TIME") {
@@ -83,7 +92,7 @@ std::vector<RawFrame> read_lammps_frames(const std::string& path) {
     } else if (w[0] == "NUMBER") {
       r.need("NUMBER OF ATOMS");
       const double n = number(words(r.text).empty() ? "" : words(r.text)[0], r, "NUMBER OF ATOMS");
-      if (n < 0 || n != std::floor(n)) throw InputError(path, r.line, "NUMBER OF ATOMS", "not a count");
+      if (n < 0 || n != std::floor(n) || n > 1e9) throw InputError(path, r.line, "NUMBER OF ATOMS", "not a count in [0, 1e9]");
       natoms = static_cast<long>(n);
     } else if (w[0] == "BOX") {
       for (int k = 0; k < 3; ++k) {
@@ -117,12 +126,12 @@ std::vector<RawFrame> read_lammps_frames(const std::string& path) {
       const int c_v[3] = {find({"vx"}), find({"vy"}), find({"vz"})};
       const int c_w[3] = {find({"omegax"}), find({"omegay"}), find({"omegaz"})};
       const std::size_t ncol = w.size() - 1;
-      cur.id.reserve(natoms);
+      cur.id.reserve(std::min<long>(natoms, 1 << 16));   // the lines may not be there
       for (long a = 0; a < natoms; ++a) {
         r.need("ATOMS");
         const auto v = words(r.text);
         if (v.size() != ncol) throw InputError(path, r.line, "ATOMS", "expected " + std::to_string(ncol) + " columns, got " + std::to_string(v.size()));
-        cur.id.push_back(static_cast<std::int64_t>(number(v[c_id], r, "id")));
+        cur.id.push_back(whole(v[c_id], r, "id"));
         cur.type.push_back(v[c_type]);
         Eigen::Vector3d p;
         for (int k = 0; k < 3; ++k) {

@@ -470,6 +470,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const std::s
 
 Scene read_scene(const std::string& path) {
   if (!fs::exists(path)) throw InputError(path, 0, "", "scene file does not exist");
+  if (fs::is_directory(path)) throw InputError(path, 0, "", "cannot open the file: it is a folder, not a scene file");
   const std::string text = read_text(path);
   return parse_scene(text, path, fs::path(path).parent_path().string());
 }

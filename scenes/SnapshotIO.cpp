@@ -260,9 +260,10 @@ Snapshot read_snapshot(const std::string& path) {
     throw InputError(path, 0, "index_class", "index_class names no class line");
   s.index_class = static_cast<int>(index_class);
   if (!r.next() || r.text != kColumns) r.fail("columns", std::string("expected the column line '") + kColumns + "'");
-  s.resize(static_cast<std::size_t>(n));
+  // Grown as the lines come: a corrupt count must not allocate before the lines exist.
   for (long long i = 0; i < n; ++i) {
     if (!r.next()) r.fail("beads", "file ends after " + std::to_string(i) + " of " + std::to_string(n) + " beads (truncated snapshot)");
+    s.resize(static_cast<std::size_t>(i) + 1);
     const auto f = split(r.text, ',');
     if (f.size() != 13) r.fail("beads", "expected 13 comma-separated fields, found " + std::to_string(f.size()));
     char* end = nullptr;
@@ -283,9 +284,9 @@ Snapshot read_snapshot(const std::string& path) {
   }
   const long long m = r.integer("contacts", 0, 1000000000);
   if (!r.next() || r.text != "id_i,id_j") r.fail("contacts", "expected the column line 'id_i,id_j'");
-  s.contacts.resize(static_cast<std::size_t>(m));
   for (long long k = 0; k < m; ++k) {
     if (!r.next()) r.fail("contacts", "file ends after " + std::to_string(k) + " of " + std::to_string(m) + " contacts (truncated snapshot)");
+    s.contacts.emplace_back();
     const auto f = split(r.text, ',');
     char* e1 = nullptr;
     char* e2 = nullptr;
