@@ -49,6 +49,9 @@ fi
 work=bench/peers/work/$scene
 python3 $gen work "$scene" --seed "$seed" >/dev/null
 logs=$work/logs; mkdir -p $logs bench/peers/results
+# One copy of the Tumble binary for all runs, so that a rebuild meanwhile cannot mix versions.
+cp $bench $work/bench_engine; bench=$work/bench_engine
+tumble_rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- engine contact scenes bench 2>/dev/null || echo +dirty)
 
 IFS=, read -ra corelist <<< "$cores"
 declare -A T L
@@ -72,7 +75,7 @@ for r in $(seq 1 "$runs"); do
 done
 
 median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else printf "%.3f\n", (a[NR/2]+a[NR/2+1])/2}'; }
-beads=$(awk '/^\| bench-/ {gsub(/ /,"",$3); print $3}' $logs/tumble-c${corelist[0]}-r1.txt | tail -1)
+beads=$(awk -F'|' '/^\| bench-/ {gsub(/ /,"",$3); print $3}' $logs/tumble-c${corelist[0]}-r1.txt | tail -1)
 tset=$(grep -h '^# ' $logs/tumble-c${corelist[0]}-r1.txt | head -1)
 lset=$(grep -h '^SETTLED' $logs/liggghts-c${corelist[0]}-r1.log | head -1)
 res=bench/peers/results/$scene-$(date +%Y-%m-%d).md
@@ -88,7 +91,7 @@ res=bench/peers/results/$scene-$(date +%Y-%m-%d).md
     echo "| $c | $tm | ${T[$c]% } | $lm | ${L[$c]% } | $(awk -v a="$tm" -v b="$lm" 'BEGIN {printf "%.2f", a/b}') |"
   done
   echo
-  echo "Tumble: $tset"
+  echo "Tumble ($tumble_rev, build/bench/bench_engine copied at start): $tset"
   echo "LIGGGHTS: $lset (simulated settling time; LIGGGHTS on c cores = c MPI ranks, \`processors * * 1\`)"
 } | tee "$res"
 echo "# written $res" >&2
