@@ -8,6 +8,8 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -48,13 +50,19 @@ int main(int argc, char** argv) {
   const double n = static_cast<double>(w.beads().size());
   std::printf("# %s: %zu beads, dt %.4g s, settled in %.3f s simulated (%s), setup %.1f s wall\n", scene.name.c_str(),
               w.beads().size(), w.settings().time_step_s, settled.time_s, settled.converged ? "converged" : "max time", setup);
-  std::map<int, std::vector<double>> rate;
+  std::map<int, std::vector<double>> rate, cpu_rate;
+  const auto cpu_now = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
   std::map<int, StageTimes> stage_sum;
   for (int r = 0; r < repeats; ++r)
     for (int t : threads) {
       omp_set_num_threads(t);
       const StageTimes before = w.stage_times();
       const auto a = std::chrono::steady_clock::now();
+      const double cpu0 = cpu_now();
       for (int s = 0; s < steps; ++s) {
         const StepProblem p = w.step();
         if (p) {
@@ -64,6 +72,7 @@ int main(int argc, char** argv) {
       }
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
       rate[t].push_back(n * steps / sec);
+      cpu_rate[t].push_back(n * steps / (cpu_now() - cpu0));  // per CPU-second of all threads
       const StageTimes after = w.stage_times();
       StageTimes& d = stage_sum[t];
       d.integrate += after.integrate - before.integrate;
@@ -75,18 +84,20 @@ int main(int argc, char** argv) {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   const WorldDiagnostics diag = w.diagnostics();
-  std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | detect | forces | accumulate | integrate | observe |\n", repeats);
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe |\n", repeats);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int t : threads) {
     auto v = rate[t];
     std::sort(v.begin(), v.end());
     const double med = v[v.size() / 2];
     std::string runs;
     for (double x : rate[t]) { char b[32]; std::snprintf(b, sizeof b, "%s%.2f", runs.empty() ? "" : " ", x / 1e6); runs += b; }
+    auto c = cpu_rate[t];
+    std::sort(c.begin(), c.end());
     const StageTimes& d = stage_sum[t];
     const double tot = d.integrate + d.detect + d.forces + d.accumulate + d.observe;
-    std::printf("| %s | %.0f | %d | %.3f | %s | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% |\n", scene.name.c_str(), n, t, med / 1e6,
-                runs.c_str(), 100 * d.detect / tot, 100 * d.forces / tot, 100 * d.accumulate / tot, 100 * d.integrate / tot,
+    std::printf("| %s | %.0f | %d | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% |\n", scene.name.c_str(), n, t, med / 1e6,
+                runs.c_str(), c[c.size() / 2] / 1e6, 100 * d.detect / tot, 100 * d.forces / tot, 100 * d.accumulate / tot, 100 * d.integrate / tot,
                 100 * d.observe / tot);
   }
   std::printf("# peak RSS %.1f MiB (%.0f bytes per bead, whole process); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions\n",

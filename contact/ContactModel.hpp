@@ -57,7 +57,7 @@ inline ContactForces evaluate_contact(const ContactModel& model, const ContactCo
   // Tangential slot.
   const Eigen::Vector3d v_t = m.velocity - v_n * n;
   const MindlinTangential t =
-      mindlin_tangential(c, g.overlap, f_n, n, v_t, dt, history.tangential_spring);
+      mindlin_tangential(c, mindlin_stiffness(c, hertz.stiffness), f_n, n, v_t, dt, history.tangential_spring);
   history.tangential_spring = t.spring;
   // Rolling slot.
   const RollingInput rin{c, g, m, f_n, hertz.stiffness, inertia.inv_inertia_1,

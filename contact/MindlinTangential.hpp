@@ -27,13 +27,18 @@ inline Eigen::Vector3d rotate_into_plane(const Eigen::Vector3d& v, const Eigen::
   return p * std::sqrt(len2 / p2);
 }
 
+// S_t = 8 G* sqrt(R* delta) = S_n 4 G* / E*: computed from the Hertz stiffness S_n.
+inline double mindlin_stiffness(const ContactConstants& c, double normal_stiffness) {
+  return 4.0 * c.shear_star / c.youngs_star * normal_stiffness;
+}
+
 // normal_force: the total normal force (elastic + damping) used for the Coulomb limit; a
 // negative value (the unclamped damping pulling near the end of a contact) allows no friction.
-inline MindlinTangential mindlin_tangential(const ContactConstants& c, double overlap,
+// s_t: the tangential stiffness (mindlin_stiffness).
+inline MindlinTangential mindlin_tangential(const ContactConstants& c, double s_t,
                                             double normal_force, const Eigen::Vector3d& n,
                                             const Eigen::Vector3d& v_t, double dt,
                                             const Eigen::Vector3d& spring_before) {
-  const double s_t = 8.0 * c.shear_star * std::sqrt(c.radius_star * overlap);
   Eigen::Vector3d xi = rotate_into_plane(spring_before, n) + v_t * dt;
   Eigen::Vector3d f = -s_t * xi + viscoelastic_damping_coefficient(c.beta, s_t, c.mass_star) * v_t;
   const double limit = c.sliding_friction * std::max(normal_force, 0.0);

@@ -8,6 +8,8 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -104,6 +106,28 @@ class NearTriangles : public btTriangleCallback {
   double reach2_;
 };
 
+// Collects the indices of the triangles within reach of a point (body frame) into a buffer.
+class NearTriangleList : public btTriangleCallback {
+ public:
+  NearTriangleList(const TriangleMesh& mesh, const Eigen::Vector3d& p, double reach, std::vector<int>& out)
+      : mesh_(mesh), p_(p), reach2_(reach * reach), out_(out) {}
+  void processTriangle(btVector3*, int, int tri) override {
+    const auto& t = mesh_.triangles[tri];
+    const ClosestPoint cp = closest_point_on_triangle(p_, mesh_.vertices[t[0]], mesh_.vertices[t[1]],
+                                                      mesh_.vertices[t[2]]);
+    if ((p_ - cp.point).squaredNorm() >= reach2_) return;
+    out_.push_back(tri);
+    ++added;
+  }
+  int added = 0;
+
+ private:
+  const TriangleMesh& mesh_;
+  Eigen::Vector3d p_;
+  double reach2_;
+  std::vector<int>& out_;
+};
+
 bool triangle_has_vertex(const std::array<int, 3>& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
 bool triangle_has_edge(const std::array<int, 3>& t, int a, int b) {
   return triangle_has_vertex(t, a) && triangle_has_vertex(t, b);
@@ -135,6 +159,15 @@ struct BulletContactFinder::Impl {
   std::vector<btBroadphaseProxy*> bead_proxies;
   std::vector<ProxyTag> bead_tags;
   double cos_merge = 1;
+  // Rebuild scratch, reused (no allocation once warm).
+  std::vector<std::pair<int, int>> wall_scratch;
+  std::vector<std::uint8_t> keep;
+  std::vector<int> count;
+  std::vector<int> owner;
+  std::vector<std::size_t> cursor;
+  std::vector<std::vector<int>> thread_tris;
+  CellGridPairFinder grid;
+  std::vector<std::pair<btVector3, btVector3>> wall_boxes;
 
   ~Impl() {
     for (auto* p : bead_proxies) broadphase.destroyProxy(p, &dispatcher);
@@ -214,70 +247,128 @@ void BulletContactFinder::reset_beads() {
 }
 
 void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
-                                  std::vector<std::pair<int, int>>& bead_pairs,
-                                  std::vector<std::pair<int, int>>& bead_walls) {
+                                  std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls) {
   Impl& m = *impl_;
   const double half_skin = m.settings.skin_m / 2;
+  const double skin = m.settings.skin_m;
   const std::size_t n = x.size();
-  if (m.bead_proxies.size() != n) {
-    reset_beads();
-    m.bead_tags.resize(n);
-    m.bead_proxies.resize(n);
+  bead_pairs.clear();
+  auto& cand = m.wall_scratch;
+  cand.clear();
+  if (m.settings.bead_pairs == BeadPairMethod::CellGrid) {
+    m.grid.find(x, radius, skin, bead_pairs);
+    // Bead-wall candidates: bead AABB (fattened by half the skin) against each wall's.
+    m.wall_boxes.resize(m.walls.size());
+    for (std::size_t b = 0; b < m.walls.size(); ++b) m.wall_aabb(*m.walls[b], m.wall_boxes[b].first, m.wall_boxes[b].second);
     for (std::size_t i = 0; i < n; ++i) {
-      m.bead_tags[i] = {false, static_cast<int>(i)};
       const double e = radius[i] + half_skin;
-      m.bead_proxies[i] = m.broadphase.createProxy(bt(x[i]) - btVector3(e, e, e), bt(x[i]) + btVector3(e, e, e),
-                                                   SPHERE_SHAPE_PROXYTYPE, &m.bead_tags[i], kBeadGroup,
-                                                   kBeadGroup | kWallGroup, &m.dispatcher);
+      for (std::size_t b = 0; b < m.walls.size(); ++b) {
+        const auto& [lo, hi] = m.wall_boxes[b];
+        if (x[i].x() + e < lo.x() || x[i].x() - e > hi.x() || x[i].y() + e < lo.y() || x[i].y() - e > hi.y() ||
+            x[i].z() + e < lo.z() || x[i].z() - e > hi.z())
+          continue;
+        cand.emplace_back(static_cast<int>(i), static_cast<int>(b));
+      }
     }
   } else {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double e = radius[i] + half_skin;
-      m.broadphase.setAabb(m.bead_proxies[i], bt(x[i]) - btVector3(e, e, e), bt(x[i]) + btVector3(e, e, e),
-                           &m.dispatcher);
-    }
-  }
-  for (auto& w : m.walls) {
-    btVector3 lo, hi;
-    m.wall_aabb(*w, lo, hi);
-    m.broadphase.setAabb(w->proxy, lo, hi, &m.dispatcher);
-  }
-  m.broadphase.calculateOverlappingPairs(&m.dispatcher);
-
-  bead_pairs.clear();
-  bead_walls.clear();
-  const btBroadphasePairArray& pairs = m.broadphase.getOverlappingPairCache()->getOverlappingPairArray();
-  const double skin = m.settings.skin_m;
-  for (int k = 0; k < pairs.size(); ++k) {
-    const auto* a = static_cast<const ProxyTag*>(pairs[k].m_pProxy0->m_clientObject);
-    const auto* b = static_cast<const ProxyTag*>(pairs[k].m_pProxy1->m_clientObject);
-    if (a->wall && b->wall) continue;
-    if (!a->wall && !b->wall) {
-      // The pair cache keeps stale pairs for a while: always test the true distance.
-      const int i = std::min(a->index, b->index), j = std::max(a->index, b->index);
-      const double reach = radius[i] + radius[j] + skin;
-      if ((x[i] - x[j]).squaredNorm() < reach * reach) bead_pairs.emplace_back(i, j);
+    if (m.bead_proxies.size() != n) {
+      reset_beads();
+      m.bead_tags.resize(n);
+      m.bead_proxies.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        m.bead_tags[i] = {false, static_cast<int>(i)};
+        const double e = radius[i] + half_skin;
+        m.bead_proxies[i] = m.broadphase.createProxy(bt(x[i]) - btVector3(e, e, e), bt(x[i]) + btVector3(e, e, e),
+                                                     SPHERE_SHAPE_PROXYTYPE, &m.bead_tags[i], kBeadGroup,
+                                                     kBeadGroup | kWallGroup, &m.dispatcher);
+      }
     } else {
-      const int bead = a->wall ? b->index : a->index;
-      const int body = a->wall ? a->index : b->index;
-      bead_walls.emplace_back(bead, body);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double e = radius[i] + half_skin;
+        m.broadphase.setAabb(m.bead_proxies[i], bt(x[i]) - btVector3(e, e, e), bt(x[i]) + btVector3(e, e, e),
+                             &m.dispatcher);
+      }
+    }
+    for (auto& w : m.walls) {
+      btVector3 lo, hi;
+      m.wall_aabb(*w, lo, hi);
+      m.broadphase.setAabb(w->proxy, lo, hi, &m.dispatcher);
+    }
+    m.broadphase.calculateOverlappingPairs(&m.dispatcher);
+    const btBroadphasePairArray& pairs = m.broadphase.getOverlappingPairCache()->getOverlappingPairArray();
+    for (int k = 0; k < pairs.size(); ++k) {
+      const auto* a = static_cast<const ProxyTag*>(pairs[k].m_pProxy0->m_clientObject);
+      const auto* b = static_cast<const ProxyTag*>(pairs[k].m_pProxy1->m_clientObject);
+      if (a->wall && b->wall) continue;
+      if (!a->wall && !b->wall) {
+        // The pair cache keeps stale pairs for a while: always test the true distance.
+        const int i = std::min(a->index, b->index), j = std::max(a->index, b->index);
+        const double reach = radius[i] + radius[j] + skin;
+        if ((x[i] - x[j]).squaredNorm() < reach * reach) bead_pairs.emplace_back(i, j);
+      } else {
+        const int bead = a->wall ? b->index : a->index;
+        const int body = a->wall ? a->index : b->index;
+        cand.emplace_back(bead, body);
+      }
     }
   }
-  // Narrow the bead-wall candidates to those within the skin of the body's surface.
-  std::vector<std::uint8_t> keep(bead_walls.size(), 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < bead_walls.size(); ++k) {
-    WallHits hits;
-    const auto [bead, body] = bead_walls[k];
-    wall_contacts(body, x[bead], radius[bead], skin, hits);
-    keep[k] = hits.count > 0;
-  }
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < bead_walls.size(); ++k)
-    if (keep[k]) bead_walls[kept++] = bead_walls[k];
-  bead_walls.resize(kept);
   std::sort(bead_pairs.begin(), bead_pairs.end());
-  std::sort(bead_walls.begin(), bead_walls.end());
+  std::sort(cand.begin(), cand.end());
+
+  // Narrow the bead-wall candidates to those within the skin of the body's surface, and keep
+  // the triangles within the skin. Each thread appends to its own buffer; the join below
+  // restores candidate order, so the result does not depend on the thread count.
+  const std::size_t nc = cand.size();
+  m.keep.assign(nc, 0);
+  m.count.assign(nc, 0);
+  m.owner.assign(nc, 0);
+  int threads = 1;
+#pragma omp parallel
+  {
+#pragma omp single
+    {
+      threads = omp_get_num_threads();
+      if (static_cast<int>(m.thread_tris.size()) < threads) m.thread_tris.resize(threads);
+    }
+    std::vector<int>& mine = m.thread_tris[omp_get_thread_num()];
+    mine.clear();
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < nc; ++k) {
+      const auto [bead, body] = cand[k];
+      const Wall& w = *m.walls[body];
+      m.owner[k] = omp_get_thread_num();
+      if (w.shape == WallShape::ConvexHull) {
+        WallHits hits;
+        wall_contacts(body, x[bead], radius[bead], skin, hits);
+        m.keep[k] = hits.count > 0;
+        continue;
+      }
+      const Eigen::Vector3d p = w.world_to_body * x[bead];
+      const double reach = radius[bead] + skin;
+      NearTriangleList near(w.mesh, p, reach, mine);
+      const btVector3 e(reach, reach, reach);
+      static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
+      m.count[k] = near.added;
+      m.keep[k] = near.added > 0;
+    }
+  }
+  walls.pair.clear();
+  walls.triangle_start.assign(1, 0);
+  walls.triangles.clear();
+  // Join: walk the candidates in order, taking each one's triangles from the buffer of the
+  // thread that handled it (each buffer holds its candidates' triangles in candidate order).
+  m.cursor.assign(threads, 0);
+  auto& cursor = m.cursor;
+  for (std::size_t k = 0; k < nc; ++k) {
+    const int t = m.owner[k];
+    const std::vector<int>& buf = m.thread_tris[t];
+    if (m.keep[k]) {
+      walls.pair.push_back(cand[k]);
+      walls.triangles.insert(walls.triangles.end(), buf.begin() + cursor[t], buf.begin() + cursor[t] + m.count[k]);
+      walls.triangle_start.push_back(static_cast<int>(walls.triangles.size()));
+    }
+    cursor[t] += m.count[k];
+  }
 }
 
 void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre, double radius, double max_gap,
@@ -308,9 +399,36 @@ void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre,
     out.count = 1;
     return;
   }
+  mesh_contacts(body, centre, radius, max_gap,
+                [&](NearTriangles& near) {
+                  const btVector3 e(reach, reach, reach);
+                  static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
+                },
+                out);
+}
+
+void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre, double radius, const int* triangles,
+                                        int triangle_count, WallHits& out) const {
+  if (impl_->walls[body]->shape == WallShape::ConvexHull) {
+    wall_contacts(body, centre, radius, 0.0, out);
+    return;
+  }
+  mesh_contacts(body, centre, radius, 0.0,
+                [&](NearTriangles& near) {
+                  for (int k = 0; k < triangle_count; ++k) near.processTriangle(nullptr, 0, triangles[k]);
+                },
+                out);
+}
+
+template <class ForEachTriangle>
+void BulletContactFinder::mesh_contacts(int body, const Eigen::Vector3d& centre, double radius, double max_gap,
+                                        ForEachTriangle&& for_each, WallHits& out) const {
+  const Wall& w = *impl_->walls[body];
+  out.count = 0;
+  const Eigen::Vector3d p = w.world_to_body * centre;
+  const double reach = radius + max_gap;
   NearTriangles near(w.mesh, p, reach);
-  const btVector3 e(reach, reach, reach);
-  static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
+  for_each(near);
   // De-duplicate features: an edge belonging to a triangle hit on its face, and a vertex
   // belonging to a face- or edge-hit, are the same contact seen from a neighbour.
   bool drop[NearTriangles::kCap] = {};

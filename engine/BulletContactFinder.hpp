@@ -13,6 +13,7 @@
 //   processAllTriangles with our own closest-point test and feature de-duplication (one
 //   contact per face, edge or vertex region; near-parallel contacts merged); for hulls,
 //   Bullet's GJK (EPA when the centre is inside).
+#include "engine/CellGridPairFinder.hpp"
 #include "engine/TriangleMesh.hpp"
 
 #include <Eigen/Geometry>
@@ -37,7 +38,23 @@ struct WallHits {
   int count = 0;
 };
 
+// Bead-wall candidates from a rebuild: (bead, body) sorted, and per candidate the triangles of
+// a mesh body near the bead (CSR: triangles[triangle_start[k] .. triangle_start[k + 1])).
+struct WallCandidates {
+  std::vector<std::pair<int, int>> pair;
+  std::vector<int> triangle_start{0};
+  std::vector<int> triangles;
+};
+
+// How bead-bead candidates are found. Both give the identical pair list (tested); walls always
+// go through Bullet's BVH meshes and convex hulls.
+enum class BeadPairMethod {
+  CellGrid,         // a cell-grid Verlet builder (engine/CellGridPairFinder), the fast default
+  BulletBroadphase  // every bead a proxy in Bullet's DBVT broadphase
+};
+
 struct ContactFinderSettings {
+  BeadPairMethod bead_pairs = BeadPairMethod::CellGrid;
   double skin_m = 3e-4;             // Verlet skin, m: candidates are kept within this gap
   double merge_angle_deg = 15.0;    // contacts of one bead with one mesh whose normals are
                                     // closer than this are merged (the deepest kept): the
@@ -59,20 +76,28 @@ class BulletContactFinder {
   void set_wall_transform(int body, const Eigen::Isometry3d& body_to_world);
 
   // Rebuilds the candidate lists from the broadphase. Bead pairs (i < j, sorted) whose gap
-  // is below the skin; bead-wall pairs (bead, body), sorted, whose gap is below the skin.
+  // is below the skin; bead-wall candidates (bead, body), sorted, whose gap is below the skin,
+  // each with the mesh triangles within the skin (in the body frame: they stay valid while
+  // bead and wall each move less than half the skin, which is when the engine rebuilds).
   void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
-               std::vector<std::pair<int, int>>& bead_pairs,
-               std::vector<std::pair<int, int>>& bead_walls);
+               std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls);
   // Drops all bead proxies (after beads were removed); the next rebuild recreates them.
   void reset_beads();
 
-  // Contacts (overlap > -max_gap) of a sphere with one wall body. Thread-safe.
+  // Contacts (overlap > -max_gap) of a sphere with one wall body, searching the whole body.
+  // Thread-safe.
   void wall_contacts(int body, const Eigen::Vector3d& centre, double radius, double max_gap,
                      WallHits& out) const;
+  // The same (max_gap 0) over a candidate's cached triangles (for a hull: all of it). Thread-safe.
+  void wall_contacts(int body, const Eigen::Vector3d& centre, double radius, const int* triangles,
+                     int triangle_count, WallHits& out) const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  template <class ForEachTriangle>
+  void mesh_contacts(int body, const Eigen::Vector3d& centre, double radius, double max_gap,
+                     ForEachTriangle&& for_each, WallHits& out) const;
 };
 
 }  // namespace tumble

@@ -45,7 +45,8 @@ void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::siz
   }
 }
 
-void WallCandidateList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::size_t beads) {
+void WallCandidateList::rebuild(WallCandidates& found, std::size_t beads) {
+  std::vector<std::pair<int, int>>& new_pairs = found.pair;
   std::vector<std::array<WallContactSlot, kSlots>> s(new_pairs.size());
   std::vector<std::uint8_t> t(new_pairs.size(), 0);
   carry_over(pair, new_pairs, [&](std::size_t a, std::size_t b) {
@@ -53,6 +54,8 @@ void WallCandidateList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std
     t[b] = touching[a];
   });
   pair.swap(new_pairs);
+  triangle_start.swap(found.triangle_start);
+  triangles.swap(found.triangles);
   slots.swap(s);
   touching.swap(t);
   force.assign(pair.size(), Eigen::Vector3d::Zero());
@@ -90,6 +93,8 @@ void remap_beads(WallCandidateList& list, const std::vector<int>& map) {
   list.pair.resize(k);
   list.slots.resize(k);
   list.touching.resize(k);
+  list.triangle_start.assign(k + 1, 0);  // stale until the rebuild that must follow
+  list.triangles.clear();
 }
 
 }  // namespace tumble

@@ -3,6 +3,7 @@
 // every contact (keyed by the pair of beads, or by bead, wall body and normal direction),
 // carried over when the lists are rebuilt. Never stored in Bullet.
 #include "contact/ContactModel.hpp"
+#include "engine/BulletContactFinder.hpp"
 
 #include <array>
 #include <cstdint>
@@ -40,6 +41,8 @@ struct WallContactSlot {
 struct WallCandidateList {
   static constexpr int kSlots = 4;
   std::vector<std::pair<int, int>> pair;  // (bead, body)
+  std::vector<int> triangle_start{0};     // mesh triangles near each candidate (CSR)
+  std::vector<int> triangles;
   std::vector<std::array<WallContactSlot, kSlots>> slots;
   std::vector<Eigen::Vector3d> force;     // N on the bead, this step
   std::vector<Eigen::Vector3d> torque;    // N m on the bead, this step
@@ -47,7 +50,8 @@ struct WallCandidateList {
   std::vector<int> bead_start;            // CSR over beads, size beads + 1
 
   std::size_t size() const { return pair.size(); }
-  void rebuild(std::vector<std::pair<int, int>>& new_pairs, std::size_t beads);
+  // Replaces the list by the finder's candidates, keeping the slots of candidates in both.
+  void rebuild(WallCandidates& found, std::size_t beads);
 };
 
 // Applies an old -> new bead index map (-1 = removed) to a sorted list, dropping removed beads.

@@ -28,17 +28,16 @@ World::World(const WorldSettings& settings, std::vector<Material> materials, Pai
   coeff_.resize(nm * nm);
   for (std::size_t a = 0; a < nm; ++a)
     for (std::size_t b = 0; b < nm; ++b) {
-      PairCoefficients& c = coeff_[a * nm + b];
+      ContactConstants& c = coeff_[a * nm + b];
       c.youngs_star = effective_youngs(materials_[a], materials_[b]);
       c.shear_star = effective_shear(materials_[a], materials_[b]);
       if (pair_table_.has(a, b)) {
         const PairProperties& p = pair_table_.get(a, b);
         c.beta = damping_beta(p.restitution);
-        c.mu_s = p.sliding_friction;
-        c.mu_r = p.rolling_friction;
+        c.sliding_friction = p.sliding_friction;
+        c.rolling_friction = p.rolling_friction;
       } else {
-        c.beta = std::numeric_limits<double>::quiet_NaN();  // must not be used: caught in add_*
-        c.mu_s = c.mu_r = 0;
+        c.beta = std::numeric_limits<double>::quiet_NaN();  // a pair the scene reader let through
       }
     }
   if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
@@ -125,10 +124,9 @@ bool World::skin_used_up() const {
 void World::detect() {
   const double t0 = omp_get_wtime();
   if (rebuild_needed_ || skin_used_up()) {
-    std::vector<std::pair<int, int>> bead_pairs, bead_walls;
-    finder_->rebuild(beads_.x, beads_.radius, bead_pairs, bead_walls);
-    pairs_.rebuild(bead_pairs, beads_.size());
-    walls_.rebuild(bead_walls, beads_.size());
+    finder_->rebuild(beads_.x, beads_.radius, scratch_pairs_, scratch_walls_);
+    pairs_.rebuild(scratch_pairs_, beads_.size());
+    walls_.rebuild(scratch_walls_, beads_.size());
     x_at_build_ = beads_.x;
     angle_at_build_ = drum_angle();
     rebuild_needed_ = false;
@@ -151,12 +149,11 @@ void World::update_contacts_and_forces() {
     const double sum_r = b.radius[i] + b.radius[j];
     const double dist2 = d.squaredNorm();
     if (dist2 >= sum_r * sum_r) {
-      pairs_.touching[k] = 0;
-      pairs_.history[k] = ContactHistory{};
-      pairs_.force_on_i[k].setZero();
-      pairs_.torque_on_i[k].setZero();
-      pairs_.torque_on_j[k].setZero();
-      continue;
+      if (pairs_.touching[k]) {  // the contact broke: its history goes
+        pairs_.touching[k] = 0;
+        pairs_.history[k] = ContactHistory{};
+      }
+      continue;  // forces of non-touching pairs are never read
     }
     const double dist = std::sqrt(dist2);
     ContactGeometry g;
@@ -167,13 +164,7 @@ void World::update_contacts_and_forces() {
     RelativeMotion m;
     m.velocity = b.v[i] - b.v[j] + b.w[i].cross(-g.arm1 * g.normal) - b.w[j].cross(g.arm2 * g.normal);
     m.spin = b.w[i] - b.w[j];
-    const PairCoefficients& pc = coefficients(b.material[i], b.material[j]);
-    ContactConstants c;
-    c.youngs_star = pc.youngs_star;
-    c.shear_star = pc.shear_star;
-    c.beta = pc.beta;
-    c.sliding_friction = pc.mu_s;
-    c.rolling_friction = pc.mu_r;
+    ContactConstants c = coefficients(b.material[i], b.material[j]);
     c.radius_star = effective_radius(b.radius[i], b.radius[j]);
     c.mass_star = effective_mass(b.mass[i], b.mass[j]);
     const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], b.inv_inertia[j]}, dt, pairs_.history[k]);
@@ -191,18 +182,14 @@ void World::update_contacts_and_forces() {
   for (std::size_t k = 0; k < nw; ++k) {
     const auto [i, body] = walls_.pair[k];
     WallHits hits;
-    finder_->wall_contacts(body, b.x[i], b.radius[i], 0.0, hits);
+    const int t0 = walls_.triangle_start[k];
+    finder_->wall_contacts(body, b.x[i], b.radius[i], walls_.triangles.data() + t0,
+                           walls_.triangle_start[k + 1] - t0, hits);
     const auto old = walls_.slots[k];
     auto& slots = walls_.slots[k];
     slots = {};
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
-    const PairCoefficients& pc = coefficients(b.material[i], wall_bodies_[body].material);
-    ContactConstants c;
-    c.youngs_star = pc.youngs_star;
-    c.shear_star = pc.shear_star;
-    c.beta = pc.beta;
-    c.sliding_friction = pc.mu_s;
-    c.rolling_friction = pc.mu_r;
+    ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
     c.radius_star = b.radius[i];
     c.mass_star = b.mass[i];
     int used = 0;
@@ -351,8 +338,9 @@ StepProblem World::observe() {
     bool any = false;
     for (std::size_t i = 0; i < n; ++i) {
       const double margin = 2 * b.radius[i];
-      const double rxy = std::hypot(b.x[i].x(), b.x[i].y());
-      if (rxy > box.radius_m + margin || std::abs(b.x[i].z()) > box.half_depth_m + margin) {
+      const double rxy2 = b.x[i].x() * b.x[i].x() + b.x[i].y() * b.x[i].y();
+      const double limit = box.radius_m + margin;
+      if (rxy2 > limit * limit || std::abs(b.x[i].z()) > box.half_depth_m + margin) {
         keep[i] = 0;
         any = true;
       }

@@ -105,10 +105,8 @@ class World {
   void import_state(const WorldState& state);
 
  private:
-  struct PairCoefficients {
-    double youngs_star, shear_star, beta, mu_s, mu_r;
-  };
-  const PairCoefficients& coefficients(int mat_a, int mat_b) const {
+  // Material-pair part of the contact constants (radius and mass are per contact).
+  const ContactConstants& coefficients(int mat_a, int mat_b) const {
     return coeff_[static_cast<std::size_t>(mat_a) * materials_.size() + mat_b];
   }
   bool skin_used_up() const;
@@ -117,13 +115,15 @@ class World {
   WorldSettings settings_;
   std::vector<Material> materials_;
   PairTable pair_table_;
-  std::vector<PairCoefficients> coeff_;
+  std::vector<ContactConstants> coeff_;
   BeadState beads_;
   std::vector<WallBody> wall_bodies_;
   std::unique_ptr<BulletContactFinder> finder_;
   DrumMotion motion_;
   BeadPairList pairs_;
   WallCandidateList walls_;
+  std::vector<std::pair<int, int>> scratch_pairs_;  // rebuild buffers, reused
+  WallCandidates scratch_walls_;
   std::vector<Eigen::Vector3d> x_at_build_;
   double angle_at_build_ = 0;
   double max_wall_reach_ = 0;

@@ -51,7 +51,10 @@ void World::import_state(const WorldState& s) {
   // (their history carries over by key).
   pairs_ = BeadPairList{};
   walls_ = WallCandidateList{};
-  std::vector<std::pair<int, int>> p = s.pairs, w = s.walls;
+  std::vector<std::pair<int, int>> p = s.pairs;
+  WallCandidates w;
+  w.pair = s.walls;
+  w.triangle_start.assign(s.walls.size() + 1, 0);  // no triangles: detect() below rebuilds them
   pairs_.rebuild(p, n);
   walls_.rebuild(w, n);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {

@@ -11,8 +11,10 @@ inline Material steel() { return {"steel", 7800, 182e9, 0.3, 0}; }
 
 // Two materials: 0 = CA (beads), 1 = steel (walls).
 inline World make_world(double dt, PairProperties bead_bead, PairProperties bead_wall,
-                        ContactModel model = {}, Eigen::Vector3d gravity = {0, -9.81, 0}) {
+                        ContactModel model = {}, Eigen::Vector3d gravity = {0, -9.81, 0},
+                        BeadPairMethod method = BeadPairMethod::CellGrid) {
   WorldSettings s;
+  s.finder.bead_pairs = method;
   s.time_step_s = dt;
   s.gravity_m_s2 = gravity;
   s.model = model;

@@ -34,9 +34,11 @@ std::multiset<int> brute_force_box(const BeadState& b, double a) {
 
 }  // namespace
 
-TEST(ContactSet, BulletEqualsBruteForceOn2000MovingBeadsAtEveryStep) {
+class ContactSet : public ::testing::TestWithParam<BeadPairMethod> {};
+
+TEST_P(ContactSet, EqualsBruteForceOn2000MovingBeadsAtEveryStep) {
   const double a = 0.0135;  // box half-width: 2,000 beads of 1.8 to 2.0 mm on a jittered 2 mm lattice
-  World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0});
+  World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0}, GetParam());
   w.add_wall({"box", 1, false, WallShape::TriangleMesh}, box_mesh(a));
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -73,4 +75,35 @@ TEST(ContactSet, BulletEqualsBruteForceOn2000MovingBeadsAtEveryStep) {
   EXPECT_GT(checked_pairs, 200 * 100);  // the test saw many contacts
   EXPECT_GT(checked_walls, 200 * 10);
   EXPECT_GT(w.diagnostics().rebuilds, 3);  // and the lists were rebuilt during the run
+}
+
+INSTANTIATE_TEST_SUITE_P(BothPairFinders, ContactSet,
+                         ::testing::Values(BeadPairMethod::BulletBroadphase, BeadPairMethod::CellGrid));
+
+TEST(PairFinders, CellGridAndBulletBroadphaseGiveIdenticalCandidateLists) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Eigen::Vector3d> x;
+  std::vector<double> r;
+  for (int i = 0; i < 3000; ++i) {
+    x.emplace_back(0.02 * u(rng), 0.02 * u(rng), 0.006 * u(rng));
+    r.push_back(1e-3 + 0.5e-3 * (0.5 + 0.5 * u(rng)));
+  }
+  std::vector<std::pair<int, int>> pairs[2];
+  WallCandidates walls[2];
+  const BeadPairMethod methods[2] = {BeadPairMethod::BulletBroadphase, BeadPairMethod::CellGrid};
+  for (int m = 0; m < 2; ++m) {
+    ContactFinderSettings s;
+    s.bead_pairs = methods[m];
+    s.skin_m = 3e-4;
+    BulletContactFinder f(s);
+    f.add_wall(cylinder_mesh(0.021, 0.012, 64), WallShape::TriangleMesh);
+    f.add_wall(box_mesh(0.0065), WallShape::TriangleMesh);
+    f.rebuild(x, r, pairs[m], walls[m]);
+  }
+  EXPECT_GT(pairs[0].size(), 2000u);
+  EXPECT_EQ(pairs[0], pairs[1]);
+  EXPECT_EQ(walls[0].pair, walls[1].pair);
+  EXPECT_EQ(walls[0].triangles, walls[1].triangles);
+  EXPECT_EQ(walls[0].triangle_start, walls[1].triangle_start);
 }

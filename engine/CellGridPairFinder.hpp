@@ -1,0 +1,30 @@
+#pragma once
+// A second bead-bead pair finder, for speed: a uniform cell grid (cell = largest diameter +
+// skin) built by counting sort, scanned over the 27 neighbour cells. It returns exactly the
+// pairs the Bullet broadphase path returns (i < j, gap below the skin, sorted), shown by
+// tests/engine/test_contact_set.cpp. Deterministic for any thread count.
+#include <Eigen/Core>
+#include <utility>
+#include <vector>
+
+namespace tumble {
+
+class CellGridPairFinder {
+ public:
+  // Pairs (i < j, sorted) with |x_i - x_j| < r_i + r_j + skin.
+  void find(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius, double skin,
+            std::vector<std::pair<int, int>>& pairs);
+
+  // The bead order that walks the grid cell by cell (for cache-friendly renumbering).
+  const std::vector<int>& cell_order() const { return cell_beads_; }
+
+ private:
+  std::vector<int> cell_of_;      // per bead
+  std::vector<int> cell_start_;   // CSR over cells
+  std::vector<int> cell_beads_;
+  std::vector<int> fill_;
+  std::vector<int> owner_, count_;
+  std::vector<std::vector<std::pair<int, int>>> thread_pairs_;
+};
+
+}  // namespace tumble
