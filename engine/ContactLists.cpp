@@ -29,20 +29,20 @@ void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::siz
   history.swap(h);
   touching.swap(t);
   force_on_i.assign(pair.size(), Eigen::Vector3d::Zero());
-  torque_on_i.assign(pair.size(), Eigen::Vector3d::Zero());
   torque_on_j.assign(pair.size(), Eigen::Vector3d::Zero());
-  bead_start.assign(beads + 1, 0);
+  first_start.assign(beads + 1, 0);
+  second_start.assign(beads + 1, 0);
   for (const auto& [i, j] : pair) {
-    ++bead_start[i + 1];
-    ++bead_start[j + 1];
+    ++first_start[i + 1];
+    ++second_start[j + 1];
   }
-  for (std::size_t k = 0; k < beads; ++k) bead_start[k + 1] += bead_start[k];
-  bead_entry.resize(2 * pair.size());
-  std::vector<int> fill(bead_start.begin(), bead_start.end() - 1);
-  for (std::size_t k = 0; k < pair.size(); ++k) {
-    bead_entry[fill[pair[k].first]++] = static_cast<int>(2 * k);
-    bead_entry[fill[pair[k].second]++] = static_cast<int>(2 * k + 1);
+  for (std::size_t k = 0; k < beads; ++k) {
+    first_start[k + 1] += first_start[k];
+    second_start[k + 1] += second_start[k];
   }
+  second_entry.resize(pair.size());
+  std::vector<int> fill(second_start.begin(), second_start.end() - 1);
+  for (std::size_t k = 0; k < pair.size(); ++k) second_entry[fill[pair[k].second]++] = static_cast<int>(k);
 }
 
 void WallCandidateList::rebuild(WallCandidates& found, std::size_t beads) {
@@ -58,8 +58,6 @@ void WallCandidateList::rebuild(WallCandidates& found, std::size_t beads) {
   triangles.swap(found.triangles);
   slots.swap(s);
   touching.swap(t);
-  force.assign(pair.size(), Eigen::Vector3d::Zero());
-  torque.assign(pair.size(), Eigen::Vector3d::Zero());
   bead_start.assign(beads + 1, 0);
   for (const auto& [bead, body] : pair) ++bead_start[bead + 1];
   for (std::size_t k = 0; k < beads; ++k) bead_start[k + 1] += bead_start[k];

@@ -17,13 +17,14 @@ struct BeadPairList {
   std::vector<std::pair<int, int>> pair;
   std::vector<ContactHistory> history;
   std::vector<std::uint8_t> touching;  // in contact at the last force evaluation
-  // Per-step results of the force stage, read by the accumulation stage.
+  // Per-step results of the force stage for the second bead, read by the accumulation stage.
   std::vector<Eigen::Vector3d> force_on_i;  // N (j gets the opposite)
-  std::vector<Eigen::Vector3d> torque_on_i;
   std::vector<Eigen::Vector3d> torque_on_j;
-  // For each bead, the pairs it is in (CSR), in increasing pair order: deterministic sums.
-  std::vector<int> bead_start;         // size beads + 1
-  std::vector<int> bead_entry;         // pair index * 2 + (0 if bead is i, 1 if j)
+  // Pairs where a bead is the first (contiguous: the list is sorted) and where it is the
+  // second (CSR of pair indices, increasing): deterministic sums.
+  std::vector<int> first_start;   // size beads + 1
+  std::vector<int> second_start;  // size beads + 1
+  std::vector<int> second_entry;
 
   std::size_t size() const { return pair.size(); }
   // Replaces the list by new_pairs (sorted), keeping the history of pairs in both.
@@ -44,8 +45,6 @@ struct WallCandidateList {
   std::vector<int> triangle_start{0};     // mesh triangles near each candidate (CSR)
   std::vector<int> triangles;
   std::vector<std::array<WallContactSlot, kSlots>> slots;
-  std::vector<Eigen::Vector3d> force;     // N on the bead, this step
-  std::vector<Eigen::Vector3d> torque;    // N m on the bead, this step
   std::vector<std::uint8_t> touching;     // any slot active
   std::vector<int> bead_start;            // CSR over beads, size beads + 1
 

@@ -136,130 +136,121 @@ void World::detect() {
 }
 
 void World::update_contacts_and_forces() {
+  // Each bead (static blocks of beads per thread) evaluates its own pairs (those where it is
+  // the first bead, i < j) and its wall candidates, and sums them at once; the other side of
+  // each pair is summed per bead in accumulate_forces. Every sum runs in a fixed order, so the
+  // result does not depend on the thread count.
   const double t0 = omp_get_wtime();
   const double dt = settings_.time_step_s;
-  const auto& b = beads_;
+  auto& b = beads_;
   const ContactModel& model = settings_.model;
+  const Eigen::Vector3d wall_spin(0, 0, drum_omega());
+  const double now = time_;
   double worst = 0;
-  const std::size_t np = pairs_.size();
+  const std::size_t n = b.size();
 #pragma omp parallel for reduction(max : worst) schedule(static)
-  for (std::size_t k = 0; k < np; ++k) {
-    const auto [i, j] = pairs_.pair[k];
-    const Eigen::Vector3d d = b.x[i] - b.x[j];
-    const double sum_r = b.radius[i] + b.radius[j];
-    const double dist2 = d.squaredNorm();
-    if (dist2 >= sum_r * sum_r) {
-      if (pairs_.touching[k]) {  // the contact broke: its history goes
-        pairs_.touching[k] = 0;
-        pairs_.history[k] = ContactHistory{};
-      }
-      continue;  // forces of non-touching pairs are never read
-    }
-    const double dist = std::sqrt(dist2);
-    ContactGeometry g;
-    g.normal = d / dist;  // from j (body 2) to i (body 1)
-    g.overlap = sum_r - dist;
-    g.arm1 = b.radius[i] - 0.5 * g.overlap;
-    g.arm2 = b.radius[j] - 0.5 * g.overlap;
-    RelativeMotion m;
-    m.velocity = b.v[i] - b.v[j] + b.w[i].cross(-g.arm1 * g.normal) - b.w[j].cross(g.arm2 * g.normal);
-    m.spin = b.w[i] - b.w[j];
-    ContactConstants c = coefficients(b.material[i], b.material[j]);
-    c.radius_star = effective_radius(b.radius[i], b.radius[j]);
-    c.mass_star = effective_mass(b.mass[i], b.mass[j]);
-    const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], b.inv_inertia[j]}, dt, pairs_.history[k]);
-    pairs_.touching[k] = 1;
-    pairs_.force_on_i[k] = f.force_on_1;
-    pairs_.torque_on_i[k] = f.torque_on_1;
-    pairs_.torque_on_j[k] = f.torque_on_2;
-    worst = std::max(worst, g.overlap / (2.0 * std::min(b.radius[i], b.radius[j])));
-  }
-
-  const double omega = drum_omega();
-  const Eigen::Vector3d wall_spin(0, 0, omega);
-  const std::size_t nw = walls_.size();
-#pragma omp parallel for reduction(max : worst) schedule(static)
-  for (std::size_t k = 0; k < nw; ++k) {
-    const auto [i, body] = walls_.pair[k];
-    WallHits hits;
-    const int t0 = walls_.triangle_start[k];
-    finder_->wall_contacts(body, b.x[i], b.radius[i], walls_.triangles.data() + t0,
-                           walls_.triangle_start[k + 1] - t0, hits);
-    const auto old = walls_.slots[k];
-    auto& slots = walls_.slots[k];
-    slots = {};
-    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
-    ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
-    c.radius_star = b.radius[i];
-    c.mass_star = b.mass[i];
-    int used = 0;
-    for (int h = 0; h < hits.count && used < WallCandidateList::kSlots; ++h) {
-      if (!(hits.hit[h].overlap > 0)) continue;
-      const WallHit& hit = hits.hit[h];
-      WallContactSlot& slot = slots[used++];
-      // The history follows the contact whose normal is closest to this one.
-      double best = kSlotMatchCos;
-      for (const auto& o : old)
-        if (o.active && o.normal.dot(hit.normal) > best) {
-          best = o.normal.dot(hit.normal);
-          slot.history = o.history;
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
+    for (int k = pairs_.first_start[i]; k < pairs_.first_start[i + 1]; ++k) {
+      const int j = pairs_.pair[k].second;
+      const Eigen::Vector3d d = b.x[i] - b.x[j];
+      const double sum_r = b.radius[i] + b.radius[j];
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= sum_r * sum_r) {
+        if (pairs_.touching[k]) {  // the contact broke: its history goes
+          pairs_.touching[k] = 0;
+          pairs_.history[k] = ContactHistory{};
         }
-      slot.normal = hit.normal;
-      slot.active = true;
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
       ContactGeometry g;
-      g.normal = hit.normal;  // from the wall (body 2) to the bead (body 1)
-      g.overlap = hit.overlap;
-      g.arm1 = b.radius[i] - hit.overlap;
-      g.arm2 = 0;
+      g.normal = d / dist;  // from j (body 2) to i (body 1)
+      g.overlap = sum_r - dist;
+      g.arm1 = b.radius[i] - 0.5 * g.overlap;
+      g.arm2 = b.radius[j] - 0.5 * g.overlap;
       RelativeMotion m;
-      const Eigen::Vector3d wall_velocity = wall_spin.cross(hit.point);
-      m.velocity = b.v[i] + b.w[i].cross(-g.arm1 * g.normal) - wall_velocity;
-      m.spin = b.w[i] - wall_spin;
-      const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
-      force += f.force_on_1;
-      torque += f.torque_on_1;
-      worst = std::max(worst, hit.overlap / (2.0 * b.radius[i]));
+      m.velocity = b.v[i] - b.v[j] + b.w[i].cross(-g.arm1 * g.normal) - b.w[j].cross(g.arm2 * g.normal);
+      m.spin = b.w[i] - b.w[j];
+      ContactConstants c = coefficients(b.material[i], b.material[j]);
+      c.radius_star = effective_radius(b.radius[i], b.radius[j]);
+      c.mass_star = effective_mass(b.mass[i], b.mass[j]);
+      const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], b.inv_inertia[j]}, dt, pairs_.history[k]);
+      pairs_.touching[k] = 1;
+      pairs_.force_on_i[k] = f.force_on_1;
+      pairs_.torque_on_j[k] = f.torque_on_2;
+      f_i += f.force_on_1;
+      t_i += f.torque_on_1;
+      worst = std::max(worst, g.overlap / (2.0 * std::min(b.radius[i], b.radius[j])));
     }
-    walls_.force[k] = force;
-    walls_.torque[k] = torque;
-    walls_.touching[k] = used > 0;
+    for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
+      const int body = walls_.pair[k].second;
+      WallHits hits;
+      const int tri0 = walls_.triangle_start[k];
+      finder_->wall_contacts(body, b.x[i], b.radius[i], walls_.triangles.data() + tri0,
+                             walls_.triangle_start[k + 1] - tri0, hits);
+      const auto old = walls_.slots[k];
+      auto& slots = walls_.slots[k];
+      slots = {};
+      ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
+      c.radius_star = b.radius[i];
+      c.mass_star = b.mass[i];
+      int used = 0;
+      for (int h = 0; h < hits.count && used < WallCandidateList::kSlots; ++h) {
+        if (!(hits.hit[h].overlap > 0)) continue;
+        const WallHit& hit = hits.hit[h];
+        WallContactSlot& slot = slots[used++];
+        // The history follows the contact whose normal is closest to this one.
+        double best = kSlotMatchCos;
+        for (const auto& o : old)
+          if (o.active && o.normal.dot(hit.normal) > best) {
+            best = o.normal.dot(hit.normal);
+            slot.history = o.history;
+          }
+        slot.normal = hit.normal;
+        slot.active = true;
+        ContactGeometry g;
+        g.normal = hit.normal;  // from the wall (body 2) to the bead (body 1)
+        g.overlap = hit.overlap;
+        g.arm1 = b.radius[i] - hit.overlap;
+        g.arm2 = 0;
+        RelativeMotion m;
+        const Eigen::Vector3d wall_velocity = wall_spin.cross(hit.point);
+        m.velocity = b.v[i] + b.w[i].cross(-g.arm1 * g.normal) - wall_velocity;
+        m.spin = b.w[i] - wall_spin;
+        const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
+        f_i += f.force_on_1;
+        t_i += f.torque_on_1;
+        worst = std::max(worst, hit.overlap / (2.0 * b.radius[i]));
+      }
+      walls_.touching[k] = used > 0;
+      if (used > 0 && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
+        b.first_wall_contact_s[i] = now;
+    }
+    b.force[i] = f_i;  // completed in accumulate_forces
+    b.torque[i] = t_i;
   }
   last_max_overlap_ = worst;
   times_.forces += omp_get_wtime() - t0;
 }
 
 void World::accumulate_forces() {
+  // Gravity and the second side of each touching pair, per bead in pair order.
   const double t0 = omp_get_wtime();
   auto& b = beads_;
   const std::size_t n = b.size();
   const Eigen::Vector3d g = settings_.gravity_m_s2;
-  const double now = time_;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d f = b.mass[i] * g;
-    Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    for (int e = pairs_.bead_start[i]; e < pairs_.bead_start[i + 1]; ++e) {
-      const int entry = pairs_.bead_entry[e];
-      const int k = entry >> 1;
-      if (!pairs_.touching[k]) continue;  // sums over touching contacts only, in sorted order
-      if (entry & 1) {
-        f -= pairs_.force_on_i[k];
-        t += pairs_.torque_on_j[k];
-      } else {
-        f += pairs_.force_on_i[k];
-        t += pairs_.torque_on_i[k];
-      }
+  for (std::size_t j = 0; j < n; ++j) {
+    Eigen::Vector3d f = b.force[j], t = b.torque[j];
+    for (int e = pairs_.second_start[j]; e < pairs_.second_start[j + 1]; ++e) {
+      const int k = pairs_.second_entry[e];
+      if (!pairs_.touching[k]) continue;
+      f -= pairs_.force_on_i[k];
+      t += pairs_.torque_on_j[k];
     }
-    for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
-      if (!walls_.touching[k]) continue;
-      f += walls_.force[k];
-      t += walls_.torque[k];
-      if (walls_.touching[k] && wall_bodies_[walls_.pair[k].second].peripheral &&
-          std::isnan(b.first_wall_contact_s[i]))
-        b.first_wall_contact_s[i] = now;
-    }
-    b.force[i] = f;
-    b.torque[i] = t;
+    b.force[j] = f + b.mass[j] * g;
+    b.torque[j] = t;
   }
   times_.accumulate += omp_get_wtime() - t0;
 }
