@@ -148,6 +148,13 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
+// fs::exists without the throwing overload: a path too long or otherwise unusable counts as
+// missing (found by fuzz_scene: a long include name ended in an uncaught filesystem_error).
+bool exists(const std::string& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 std::string resolve(const std::string& base_dir, const std::string& p) {
   const fs::path q(p);
   return q.is_absolute() ? p : (fs::path(base_dir) / q).lexically_normal().string();
@@ -201,7 +208,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
     else top.fail("include", "expected a file name or a list of file names");
     for (const auto& f : inc) {
       const std::string path = resolve(base_dir, f);
-      if (!fs::exists(path)) top.fail("include", "included file '" + path + "' does not exist");
+      if (!exists(path)) top.fail("include", "included file '" + path + "' does not exist");
       const std::string t = read_text(path);
       Source src{load_yaml(t, path), path, fs::path(path).parent_path().string()};
       Section s(src.root, path, "");
@@ -306,11 +313,11 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
       DrumFiles f;
       for (auto [key, dst] : {std::pair<const char*, std::string*>{"shell", &f.shell}, {"front", &f.front}, {"rear", &f.rear}}) {
         *dst = resolve(base_dir, m.text(key));
-        if (!fs::exists(*dst)) m.fail(key, "mesh file '" + *dst + "' does not exist");
+        if (!exists(*dst)) m.fail(key, "mesh file '" + *dst + "' does not exist");
       }
       if (m.has("baffles")) {
         f.baffles = resolve(base_dir, m.text("baffles"));
-        if (!fs::exists(f.baffles)) m.fail("baffles", "mesh file '" + f.baffles + "' does not exist");
+        if (!exists(f.baffles)) m.fail("baffles", "mesh file '" + f.baffles + "' does not exist");
         scene.drum.baffle_height_m = 1e-3 * m.number_or("baffle_height_mm", 0, 0, 1e5, false, false, "mm");
         scene.drum.baffle_thickness_m = 1e-3 * m.number_or("baffle_thickness_mm", 2, 0, 1e5, false, false, "mm");
       }
@@ -469,8 +476,8 @@ Scene parse_scene(const std::string& text, const std::string& file, const std::s
 }
 
 Scene read_scene(const std::string& path) {
-  if (!fs::exists(path)) throw InputError(path, 0, "", "scene file does not exist");
-  if (fs::is_directory(path)) throw InputError(path, 0, "", "cannot open the file: it is a folder, not a scene file");
+  if (!exists(path)) throw InputError(path, 0, "", "scene file does not exist");
+  if (std::error_code ec; fs::is_directory(path, ec)) throw InputError(path, 0, "", "cannot open the file: it is a folder, not a scene file");
   const std::string text = read_text(path);
   return parse_scene(text, path, fs::path(path).parent_path().string());
 }

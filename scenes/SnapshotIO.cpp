@@ -264,6 +264,9 @@ Snapshot read_snapshot(const std::string& path) {
   for (long long i = 0; i < n; ++i) {
     if (!r.next()) r.fail("beads", "file ends after " + std::to_string(i) + " of " + std::to_string(n) + " beads (truncated snapshot)");
     s.resize(static_cast<std::size_t>(i) + 1);
+    if (r.text.rfind("contacts: ", 0) == 0)
+      r.fail("beads", "the contacts line comes after " + std::to_string(i) + " of " + std::to_string(n) +
+                          " beads: the bead count is wrong or bead rows are missing");
     const auto f = split(r.text, ',');
     if (f.size() != 13) r.fail("beads", "expected 13 comma-separated fields, found " + std::to_string(f.size()));
     char* end = nullptr;
