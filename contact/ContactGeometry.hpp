@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
+#include <cmath>
+
 namespace tumble {
 
 struct ContactGeometry {
@@ -28,6 +30,17 @@ struct ContactConstants {
   double beta = 0;              // damping factor from restitution, 1
   double sliding_friction = 0;  // mu_s, 1
   double rolling_friction = 0;  // mu_r, 1
+  // Material-pair ratios, precomputed once (with_stiffness_ratios): S_t / S_n = 4 G* / E*
+  // and its square root, which turns the normal damping coefficient into the tangential one.
+  double tangential_stiffness_ratio = 0;
+  double sqrt_tangential_stiffness_ratio = 0;
 };
+
+// Fills the two ratios from E* and G*.
+inline ContactConstants with_stiffness_ratios(ContactConstants c) {
+  c.tangential_stiffness_ratio = 4.0 * c.shear_star / c.youngs_star;
+  c.sqrt_tangential_stiffness_ratio = std::sqrt(c.tangential_stiffness_ratio);
+  return c;
+}
 
 }  // namespace tumble

@@ -50,14 +50,15 @@ inline ContactForces evaluate_contact(const ContactModel& model, const ContactCo
   // Normal slot and damping slot.
   const HertzNormal hertz = hertz_normal(c, g.overlap);
   const double v_n = m.velocity.dot(n);  // < 0 when approaching
-  double f_n = hertz.force + viscoelastic_damping_coefficient(c.beta, hertz.stiffness, c.mass_star) * v_n;
+  const double damping_n = viscoelastic_damping_coefficient(c.beta, hertz.stiffness, c.mass_star);
+  double f_n = hertz.force + damping_n * v_n;
   // Cohesion slot.
   f_n += std::visit([&](const auto& law) { return cohesion_force(law, c, g.overlap); }, model.cohesion);
   if (model.clamp_normal_force && f_n < 0) f_n = 0;
   // Tangential slot.
   const Eigen::Vector3d v_t = m.velocity - v_n * n;
   const MindlinTangential t =
-      mindlin_tangential(c, mindlin_stiffness(c, hertz.stiffness), f_n, n, v_t, dt, history.tangential_spring);
+      mindlin_tangential(c, mindlin_spring(c, hertz.stiffness, damping_n), f_n, n, v_t, dt, history.tangential_spring);
   history.tangential_spring = t.spring;
   // Rolling slot.
   const RollingInput rin{c, g, m, f_n, hertz.stiffness, inertia.inv_inertia_1,

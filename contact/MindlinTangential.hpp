@@ -27,20 +27,27 @@ inline Eigen::Vector3d rotate_into_plane(const Eigen::Vector3d& v, const Eigen::
   return p * std::sqrt(len2 / p2);
 }
 
-// S_t = 8 G* sqrt(R* delta) = S_n 4 G* / E*: computed from the Hertz stiffness S_n.
-inline double mindlin_stiffness(const ContactConstants& c, double normal_stiffness) {
-  return 4.0 * c.shear_star / c.youngs_star * normal_stiffness;
+// The tangential spring and dashpot from the normal ones (same R*, delta, m*, beta):
+//   S_t = 8 G* sqrt(R* delta) = S_n (4 G* / E*),
+//   2 sqrt(5/6) beta sqrt(S_t m*) = (normal damping coefficient) sqrt(4 G* / E*).
+struct MindlinSpring {
+  double stiffness = 0;  // S_t, N/m
+  double damping = 0;    // N s/m, <= 0
+};
+
+inline MindlinSpring mindlin_spring(const ContactConstants& c, double normal_stiffness, double normal_damping) {
+  return {c.tangential_stiffness_ratio * normal_stiffness, c.sqrt_tangential_stiffness_ratio * normal_damping};
 }
 
 // normal_force: the total normal force (elastic + damping) used for the Coulomb limit; a
 // negative value (the unclamped damping pulling near the end of a contact) allows no friction.
-// s_t: the tangential stiffness (mindlin_stiffness).
-inline MindlinTangential mindlin_tangential(const ContactConstants& c, double s_t,
+inline MindlinTangential mindlin_tangential(const ContactConstants& c, const MindlinSpring& spring,
                                             double normal_force, const Eigen::Vector3d& n,
                                             const Eigen::Vector3d& v_t, double dt,
                                             const Eigen::Vector3d& spring_before) {
+  const double s_t = spring.stiffness;
   Eigen::Vector3d xi = rotate_into_plane(spring_before, n) + v_t * dt;
-  Eigen::Vector3d f = -s_t * xi + viscoelastic_damping_coefficient(c.beta, s_t, c.mass_star) * v_t;
+  Eigen::Vector3d f = -s_t * xi + spring.damping * v_t;
   const double limit = c.sliding_friction * std::max(normal_force, 0.0);
   const double f2 = f.squaredNorm();
   bool sliding = false;

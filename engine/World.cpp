@@ -39,6 +39,7 @@ World::World(const WorldSettings& settings, std::vector<Material> materials, Pai
       } else {
         c.beta = std::numeric_limits<double>::quiet_NaN();  // a pair the scene reader let through
       }
+      c = with_stiffness_ratios(c);
     }
   if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
 }
