@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 using namespace tumble;
 using namespace tumble::test;
 
@@ -18,11 +20,23 @@ TEST(DrumRolling, SingleBeadRollsWithoutSlidingAtThreeRpm) {
   for (int s = 0; s < 100000; ++s) ASSERT_FALSE(w.step());  // 2 s
   const auto& b = w.beads();
   const Eigen::Vector3d x = b.x[0];
-  const Eigen::Vector3d n = -x.normalized();          // from the wall towards the bead
-  const Eigen::Vector3d p = x - (r - 0.0) * n;        // contact point (to within the overlap)
+  // The facet under the bead (the shell is a 128-gon turned by the drum angle), its outward
+  // normal and the true contact point, at the bead's arm r - overlap from its centre.
+  const int facets = 128;
+  const double step = 2 * M_PI / facets;
+  const double local = std::atan2(x.y(), x.x()) - w.drum_angle();
+  const double facet_mid = (std::floor(local / step) + 0.5) * step + w.drum_angle();
+  const Eigen::Vector3d out_n(std::cos(facet_mid), std::sin(facet_mid), 0);
+  const double plane = R * std::cos(M_PI / facets);
+  const double arm = plane - x.dot(out_n);            // centre to the facet plane
+  ASSERT_LT(arm, r);                                    // touching
+  const Eigen::Vector3d p = x + arm * out_n;
   const Eigen::Vector3d bead_point_velocity = b.v[0] + b.w[0].cross(p - x);
   const Eigen::Vector3d wall_velocity = Eigen::Vector3d(0, 0, w.drum_omega()).cross(p);
   ASSERT_GT(wall_velocity.norm(), 0.015);
+  std::printf("measured: contact-point slip %.3g m/s at wall speed %.4g m/s (%.3f %%)\n",
+              (bead_point_velocity - wall_velocity).norm(), wall_velocity.norm(),
+              100 * (bead_point_velocity - wall_velocity).norm() / wall_velocity.norm());
   EXPECT_LT((bead_point_velocity - wall_velocity).norm(), 0.01 * wall_velocity.norm());
   EXPECT_EQ(w.diagnostics().wall_contacts, 1);
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 using namespace tumble;
@@ -39,5 +40,6 @@ TEST(EnergyConservation, FrictionlessElasticBeadsInClosedBoxOver1e5Steps) {
   ASSERT_LT(extra, 20000);
   const double e1 = w.diagnostics().kinetic_energy_j;
   EXPECT_GT(contacts_seen, 50);  // the beads did collide, with each other and the walls
+  std::printf("measured: energy after 1e5 steps over initial: %.6f\n", e1 / e0);
   EXPECT_NEAR(e1 / e0, 1.0, 0.005);
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 using namespace tumble;
 using namespace tumble::test;
 
@@ -32,7 +34,10 @@ Trial incline(double theta_deg, double mu_r, bool lock_spin, ContactModel model 
   for (int s = 0; s < steps; ++s) EXPECT_FALSE(w.step());
   const auto& bs = w.beads();
   const Eigen::Vector3d contact_velocity = bs.v[0] + bs.w[0].cross(Eigen::Vector3d(0, -kR, 0));
-  return {x0 - bs.x[0].x(), -(bs.v[0].x() - v0) / t, contact_velocity.norm()};
+  const Trial out{x0 - bs.x[0].x(), -(bs.v[0].x() - v0) / t, contact_velocity.norm()};
+  std::printf("measured: incline %.3f deg, mu_r %.3f, spin %s: displacement %.3g m, acceleration %.5g m/s^2, slip %.3g m/s\n",
+              theta_deg, mu_r, lock_spin ? "locked" : "free", out.displacement, out.acceleration, out.slip_speed);
+  return out;
 }
 
 ContactModel no_rolling() {
@@ -98,6 +103,7 @@ TEST(RollingResistance, BeadRollingOnFlatPlaneDeceleratesAsTheLawSays) {
   const double t = 0.05;
   for (int s = 0; s < static_cast<int>(t / 2e-6); ++s) w.step();
   const double decel = (va - w.beads().v[0].x()) / t;
+  std::printf("measured: rolling deceleration %.5g m/s^2, law 5/7 mu_r g = %.5g\n", decel, 5.0 / 7.0 * mu_r * kG);
   EXPECT_NEAR(decel, 5.0 / 7.0 * mu_r * kG, 0.03 * 5.0 / 7.0 * mu_r * kG);
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 using namespace tumble;
 using namespace tumble::test;
 
@@ -55,12 +57,20 @@ class Restitution : public ::testing::TestWithParam<double> {};
 
 TEST_P(Restitution, BeadBeadHeadOnRecoversCoefficient) {
   const double e = GetParam();
-  for (double v0 : {0.05, 0.5}) EXPECT_NEAR(bead_bead_impact(e, v0).restitution, e, 0.03 * e) << "v0 " << v0;
+  for (double v0 : {0.05, 0.5}) {
+    const double got = bead_bead_impact(e, v0).restitution;
+    std::printf("measured: bead-bead e = %.3f at %.2f m/s gives %.5f\n", e, v0, got);
+    EXPECT_NEAR(got, e, 0.03 * e) << "v0 " << v0;
+  }
 }
 
 TEST_P(Restitution, BeadWallHeadOnRecoversCoefficient) {
   const double e = GetParam();
-  for (double v0 : {0.05, 0.5}) EXPECT_NEAR(bead_wall_impact(e, v0).restitution, e, 0.03 * e) << "v0 " << v0;
+  for (double v0 : {0.05, 0.5}) {
+    const double got = bead_wall_impact(e, v0).restitution;
+    std::printf("measured: bead-wall e = %.3f at %.2f m/s gives %.5f\n", e, v0, got);
+    EXPECT_NEAR(got, e, 0.03 * e) << "v0 " << v0;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperAndBounds, Restitution, ::testing::Values(0.3, 0.5, 0.9));
@@ -70,9 +80,13 @@ TEST(ContactDuration, MatchesHertzTimeAsRestitutionTendsToOne) {
   const double mass = 1280 * 4.0 / 3 * M_PI * kR * kR * kR;
   for (double v0 : {0.05, 0.5}) {
     const double tc_pair = hertz_contact_time(mass / 2, kR / 2, effective_youngs(m, m), 2 * v0);
-    EXPECT_NEAR(bead_bead_impact(0.999, v0).contact_time, tc_pair, 0.03 * tc_pair);
+    const double got_pair = bead_bead_impact(0.999, v0).contact_time;
+    EXPECT_NEAR(got_pair, tc_pair, 0.03 * tc_pair);
     const double tc_wall = hertz_contact_time(mass, kR, effective_youngs(m, steel()), v0);
-    EXPECT_NEAR(bead_wall_impact(0.999, v0).contact_time, tc_wall, 0.03 * tc_wall);
+    const double got_wall = bead_wall_impact(0.999, v0).contact_time;
+    EXPECT_NEAR(got_wall, tc_wall, 0.03 * tc_wall);
+    std::printf("measured: contact time at e = 0.999, %.2f m/s: bead-bead %.4g s (Hertz %.4g), bead-wall %.4g s (Hertz %.4g)\n",
+                v0, got_pair, tc_pair, got_wall, tc_wall);
   }
 }
 
@@ -80,5 +94,7 @@ TEST(ContactDuration, LongerAtLowRestitutionAsCONTACTmdSays) {
   // About 19 % longer at e = 0.3 than the elastic Hertz time.
   const double mass = 1280 * 4.0 / 3 * M_PI * kR * kR * kR;
   const double tc = hertz_contact_time(mass / 2, kR / 2, effective_youngs(ca(), ca()), 1.0);
-  EXPECT_NEAR(bead_bead_impact(0.3, 0.5).contact_time / tc, 1.19, 0.03);
+  const double ratio = bead_bead_impact(0.3, 0.5).contact_time / tc;
+  std::printf("measured: contact time at e = 0.3 over the elastic Hertz time: %.4f\n", ratio);
+  EXPECT_NEAR(ratio, 1.19, 0.03);
 }
