@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 static_assert(sizeof(btScalar) == 8,
@@ -30,6 +31,9 @@ Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 // Collision filter groups: beads collide with beads and walls, walls only with beads.
 constexpr int kBeadGroup = 1;
 constexpr int kWallGroup = 2;
+// How far beyond the reach a rebuild looks at mesh triangles, in skins: the clearance it
+// finds lets the next rebuilds skip the bead (see rebuild).
+constexpr double kLookAhead = 8.0;
 
 struct ProxyTag {
   bool wall = false;
@@ -107,6 +111,7 @@ class NearTriangles : public btTriangleCallback {
 };
 
 // Collects the indices of the triangles within reach of a point (body frame) into a buffer.
+// Also records the smallest squared distance of any triangle the query visits.
 class NearTriangleList : public btTriangleCallback {
  public:
   NearTriangleList(const TriangleMesh& mesh, const Eigen::Vector3d& p, double reach, std::vector<int>& out)
@@ -115,11 +120,14 @@ class NearTriangleList : public btTriangleCallback {
     const auto& t = mesh_.triangles[tri];
     const ClosestPoint cp = closest_point_on_triangle(p_, mesh_.vertices[t[0]], mesh_.vertices[t[1]],
                                                       mesh_.vertices[t[2]]);
-    if ((p_ - cp.point).squaredNorm() >= reach2_) return;
+    const double d2 = (p_ - cp.point).squaredNorm();
+    min_distance2 = std::min(min_distance2, d2);
+    if (d2 >= reach2_) return;
     out_.push_back(tri);
     ++added;
   }
   int added = 0;
+  double min_distance2 = std::numeric_limits<double>::infinity();
 
  private:
   const TriangleMesh& mesh_;
@@ -167,6 +175,12 @@ struct BulletContactFinder::Impl {
   std::vector<std::size_t> cursor;
   std::vector<std::vector<int>> thread_tris;
   CellGridPairFinder grid;
+  struct Clearance {
+    float distance = 0;  // m, a lower bound at rebuild number `rebuild`
+    std::int32_t rebuild = 0;
+  };
+  std::vector<Clearance> clearance;  // per (bead, wall body): see rebuild
+  std::int32_t rebuild_count = 0;
   std::vector<std::pair<btVector3, btVector3>> wall_boxes;
 
   ~Impl() {
@@ -244,6 +258,7 @@ void BulletContactFinder::reset_beads() {
   for (auto* p : impl_->bead_proxies) impl_->broadphase.destroyProxy(p, &impl_->dispatcher);
   impl_->bead_proxies.clear();
   impl_->bead_tags.clear();
+  impl_->clearance.clear();  // bead indices change: no bound is known
 }
 
 void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
@@ -319,6 +334,8 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
   // the triangles within the skin. Each thread appends to its own buffer; the join below
   // restores candidate order, so the result does not depend on the thread count.
   const std::size_t nc = cand.size();
+  ++m.rebuild_count;
+  if (m.clearance.size() != n * m.walls.size()) m.clearance.assign(n * m.walls.size(), Impl::Clearance{});
   m.keep.assign(nc, 0);
   m.count.assign(nc, 0);
   m.owner.assign(nc, 0);
@@ -343,11 +360,21 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
         m.keep[k] = hits.count > 0;
         continue;
       }
-      const Eigen::Vector3d p = w.world_to_body * x[bead];
+      // Clearance: a lower bound of the bead's distance to this mesh, from an earlier query
+      // that looked further. Between two rebuilds bead and wall move less than a skin each
+      // (the rebuild rule), so it shrinks by 2 skins per rebuild; while it stays above the
+      // reach, no triangle can be within the skin and the query is skipped.
+      Impl::Clearance& clear = m.clearance[static_cast<std::size_t>(bead) * m.walls.size() + body];
       const double reach = radius[bead] + skin;
+      if (clear.distance - 2 * skin * (m.rebuild_count - clear.rebuild) > reach) continue;
+      const Eigen::Vector3d p = w.world_to_body * x[bead];
+      const double look = reach + kLookAhead * skin;
       NearTriangleList near(w.mesh, p, reach, mine);
-      const btVector3 e(reach, reach, reach);
+      const btVector3 e(look, look, look);
       static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
+      // Nothing within the query box (an AABB of half-width look): at least look away.
+      clear.distance = static_cast<float>(0.999 * std::min(look, std::sqrt(near.min_distance2)));
+      clear.rebuild = m.rebuild_count;
       m.count[k] = near.added;
       m.keep[k] = near.added > 0;
     }
