@@ -15,73 +15,12 @@
 
 namespace fs = std::filesystem;
 
+#include "tests/BadInputHarness.hpp"
+
+using namespace tumble::test;
+
 namespace {
 
-fs::path work_dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("tumble-bad-foreign-" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t p = 0; (p = s.find(from, p)) != std::string::npos; p += to.size()) s.replace(p, from.size(), to);
-  return s;
-}
-
-std::string edit(std::string t, const std::string& from, const std::string& to) {
-  const auto p = t.find(from);
-  if (p == std::string::npos) ADD_FAILURE() << "base text lacks '" << from << "'";
-  else t.replace(p, from.size(), to);
-  return t;
-}
-
-struct Outcome {
-  bool signalled = false;
-  int signal = 0;
-  int status = -1;
-  std::string err;
-};
-
-Outcome run_tumble(const std::string& args, const std::string& id) {
-  const fs::path err = work_dir() / (id + ".stderr");
-  const std::string cmd = "timeout -s KILL 120 " + std::string(TUMBLE_BINARY) + " " + args + " > /dev/null 2> '" + err.string() + "' < /dev/null";
-  const int rc = std::system(cmd.c_str());
-  Outcome o;
-  if (rc == -1) return o;
-  if (WIFSIGNALED(rc)) { o.signalled = true; o.signal = WTERMSIG(rc); }
-  else if (WIFEXITED(rc)) {
-    o.status = WEXITSTATUS(rc);
-    if (o.status > 128) { o.signalled = true; o.signal = o.status - 128; }
-  }
-  o.err = slurp(err);
-  return o;
-}
-
-std::string shown(std::string m) {
-  m = replace_all(m, work_dir().string() + "/", "");
-  while (!m.empty() && (m.back() == '\n' || m.back() == '\r')) m.pop_back();
-  m = replace_all(m, "\n", " / ");
-  return replace_all(m, "|", "\\|");
-}
-
-void catalogue(const std::string& id, const std::string& what, const std::string& result) {
-  const char* path = std::getenv("TUMBLE_CATALOGUE");
-  if (!path || !*path) return;
-  std::ofstream(path, std::ios::app) << "| " << id << " | " << what << " | " << result << " |\n";
-}
 
 // ---- inputs --------------------------------------------------------------------------------
 
