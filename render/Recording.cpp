@@ -45,8 +45,10 @@ RecordingInfo recording_info_from_run(const std::string& run_dir) {
   std::string line;
   bool have_fill = false, have_state = false;
   while (in && std::getline(in, line)) {
-    const auto first = line.find_first_not_of(' ');
+    // Keys of the scene, or of the "derived by tumble" comment block ("# key: value").
+    auto first = line.find_first_not_of(' ');
     if (first == std::string::npos) continue;
+    if (line.compare(first, 2, "# ") == 0) first += 2;
     auto take = [&](const std::string& key) -> std::string {
       if (line.compare(first, key.size() + 1, key + ":") != 0) return {};
       std::string v = line.substr(first + key.size() + 1);

@@ -108,6 +108,16 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
     s << "# time_step_s: " << sim.time_step().time_step_s << "\n# rayleigh_time_step_s: " << sim.time_step().rayleigh_s << "\n";
     for (std::size_t c = 0; c < scene.classes.size(); ++c) s << "# beads_" << scene.classes[c].name << ": " << sim.counts()[c] << "\n";
     s << "# drum_inner_diameter_m: " << scene.drum.inner_diameter_m << "\n# drum_depth_m: " << scene.drum.depth_m << "\n";
+    // Bed volume over drum volume at the fill's packing (the ratio itself when one was given).
+    double solid = 0;
+    for (std::size_t c = 0; c < scene.classes.size(); ++c) {
+      const double d = scene.classes[c].diameter_m, sp = scene.classes[c].diameter_spread;
+      solid += sim.counts()[c] * M_PI / 6 * d * d * d * (1 + sp * sp);
+    }
+    const double r = 0.5 * scene.drum.inner_diameter_m;
+    const double fill = scene.fill.ratio ? *scene.fill.ratio : solid / scene.fill.packing / (M_PI * r * r * scene.drum.depth_m);
+    s << "# fill_ratio: " << fill << "\n# initial_state: "
+      << (scene.fill.initial == InitialState::Mixed ? "mixed" : "side_by_side") << "\n";
     write_file_atomic((dir / "scene.resolved.yaml").string(), s.str());
   }
   if (!resume) {
