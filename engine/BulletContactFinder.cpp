@@ -354,19 +354,23 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
       const auto [bead, body] = cand[k];
       const Wall& w = *m.walls[body];
       m.owner[k] = omp_get_thread_num();
-      if (w.shape == WallShape::ConvexHull) {
-        WallHits hits;
-        wall_contacts(body, x[bead], radius[bead], skin, hits);
-        m.keep[k] = hits.count > 0;
-        continue;
-      }
-      // Clearance: a lower bound of the bead's distance to this mesh, from an earlier query
-      // that looked further. Between two rebuilds bead and wall move less than a skin each
-      // (the rebuild rule), so it shrinks by 2 skins per rebuild; while it stays above the
-      // reach, no triangle can be within the skin and the query is skipped.
+      // Clearance: a lower bound of the distance from the bead's centre to this body, from an
+      // earlier query that looked further. Between two rebuilds bead and wall move less than
+      // a skin each (the rebuild rule), so it shrinks by 2 skins per rebuild; while it stays
+      // above the reach, nothing of the body can be within the skin and the query is skipped.
       Impl::Clearance& clear = m.clearance[static_cast<std::size_t>(bead) * m.walls.size() + body];
       const double reach = radius[bead] + skin;
       if (clear.distance - 2 * skin * (m.rebuild_count - clear.rebuild) > reach) continue;
+      if (w.shape == WallShape::ConvexHull) {
+        WallHits hits;
+        const double look_gap = skin + kLookAhead * skin;
+        wall_contacts(body, x[bead], radius[bead], look_gap, hits);
+        const double centre_distance = hits.count > 0 ? radius[bead] - hits.hit[0].overlap : radius[bead] + look_gap;
+        clear.distance = static_cast<float>(0.999 * centre_distance);
+        clear.rebuild = m.rebuild_count;
+        m.keep[k] = hits.count > 0 && -hits.hit[0].overlap < skin;
+        continue;
+      }
       const Eigen::Vector3d p = w.world_to_body * x[bead];
       const double look = reach + kLookAhead * skin;
       NearTriangleList near(w.mesh, p, reach, mine);

@@ -107,3 +107,48 @@ TEST(PairFinders, CellGridAndBulletBroadphaseGiveIdenticalCandidateLists) {
   EXPECT_EQ(walls[0].triangles, walls[1].triangles);
   EXPECT_EQ(walls[0].triangle_start, walls[1].triangle_start);
 }
+
+TEST(ContactSet, RotatingConvexBaffleContactsEqualExactDistanceAtEveryStep) {
+  // A 2 mm x 40 mm x 40 mm plate through Bullet's GJK, turning at 60 rpm about z, in a cloud of
+  // moving beads: the beads touching it at every step are exactly those whose centre is
+  // within a radius of the plate (exact box distance in the plate's frame).
+  const double hx = 1e-3, hy = 0.02, hz = 0.02;
+  TriangleMesh plate;
+  for (int k = 0; k < 8; ++k) plate.vertices.emplace_back(k & 1 ? hx : -hx, k & 2 ? hy : -hy, k & 4 ? hz : -hz);
+  plate.triangles = box_mesh(1).triangles;
+  World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, Eigen::Vector3d::Zero());
+  w.add_wall({"baffle", 1, false, WallShape::ConvexHull}, plate);
+  DrumMotion motion;
+  motion.speed_rpm = 60;
+  w.set_drum_motion(motion);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int id = 0;
+  for (double x = -0.012; x <= 0.012; x += 2.4e-3)
+    for (double y = -0.018; y <= 0.018; y += 2.4e-3)
+      for (double z = -0.018; z <= 0.018; z += 6e-3) {
+        if (std::abs(x) < 2.3e-3) continue;  // start clear of the plate
+        w.add_bead(bead(id++, 1e-3, {x, y, z}, {-0.4 * x / std::abs(x) * (0.5 + 0.5 * u(rng)), 0.1 * u(rng), 0.1 * u(rng)}));
+      }
+  std::int64_t touching = 0;
+  for (int s = 0; s < 300; ++s) {
+    const StepProblem p = w.step();
+    ASSERT_FALSE(p) << p.message;
+    const Eigen::Isometry3d to_body = motion.transform(w.time()).inverse();
+    std::set<int> expected, found;
+    const BeadState& b = w.beads();
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const Eigen::Vector3d q = to_body * b.x[i];
+      const Eigen::Vector3d d(std::max(std::abs(q.x()) - hx, 0.0), std::max(std::abs(q.y()) - hy, 0.0),
+                              std::max(std::abs(q.z()) - hz, 0.0));
+      if (d.norm() < b.radius[i]) expected.insert(static_cast<int>(i));
+    }
+    const auto& wl = w.wall_candidates();
+    for (std::size_t k = 0; k < wl.size(); ++k)
+      if (wl.touching[k]) found.insert(wl.pair[k].first);
+    ASSERT_EQ(found, expected) << "step " << s;
+    touching += static_cast<std::int64_t>(found.size());
+  }
+  EXPECT_GT(touching, 300);  // beads did hit the plate
+  EXPECT_GT(w.diagnostics().rebuilds, 5);
+}
