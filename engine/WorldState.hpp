@@ -28,6 +28,11 @@ struct WorldState {
   std::vector<std::int64_t> lost_ids;
   double last_max_overlap = 0;
   std::int64_t rebuilds = 0;
+  // Where the candidate lists were last built: bead positions and the drum angle. Restoring
+  // them rebuilds the same lists and keeps the rebuild schedule (and counter) of the
+  // uninterrupted run. Empty: the lists are rebuilt from the current positions.
+  std::vector<Eigen::Vector3d> x_at_build;
+  double angle_at_build = 0;
 };
 
 }  // namespace tumble

@@ -24,6 +24,10 @@ WorldState World::export_state() const {
   s.lost_ids = lost_ids_;
   s.last_max_overlap = last_max_overlap_;
   s.rebuilds = rebuilds_;
+  if (!rebuild_needed_ && x_at_build_.size() == beads_.size()) {
+    s.x_at_build = x_at_build_;
+    s.angle_at_build = angle_at_build_;
+  }
   return s;
 }
 
@@ -66,9 +70,24 @@ void World::import_state(const WorldState& s) {
     walls_.touching[k] = 1;
   }
   finder_->reset_beads();
-  rebuild_needed_ = true;
-  x_at_build_.clear();
-  detect();
+  if (s.x_at_build.size() == n) {
+    // Build the lists exactly as the uninterrupted run last built them: from the positions
+    // and the wall transforms of that build; then back to the present.
+    Eigen::Isometry3d at_build = Eigen::Isometry3d::Identity();
+    at_build.linear() = Eigen::AngleAxisd(s.angle_at_build, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, at_build);
+    finder_->rebuild(s.x_at_build, beads_.radius, scratch_pairs_, scratch_walls_);
+    pairs_.rebuild(scratch_pairs_, n);
+    walls_.rebuild(scratch_walls_, n);
+    for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, motion_.transform(time_));
+    x_at_build_ = s.x_at_build;
+    angle_at_build_ = s.angle_at_build;
+    rebuild_needed_ = false;
+  } else {
+    rebuild_needed_ = true;
+    x_at_build_.clear();
+    detect();
+  }
   rebuilds_ = s.rebuilds;  // bookkeeping as in the uninterrupted run
 }
 

@@ -143,6 +143,8 @@ void put_payload(Writer& w, const Checkpoint& c) {
   w.put_array(s.lost_ids);
   w.put(s.last_max_overlap);
   w.put(s.rebuilds);
+  w.put_vec3_array(s.x_at_build);
+  w.put(s.angle_at_build);
   w.put<std::uint8_t>(c.rotation_started ? 1 : 0);
   w.put(c.rotation_start_s);
   const RunCounters& r = c.run;
@@ -208,6 +210,9 @@ Checkpoint get_payload(Reader& r) {
   s.lost_ids = r.get_array<std::int64_t>("lost bead ids");
   s.last_max_overlap = r.get<double>("the last overlap");
   s.rebuilds = r.get<std::int64_t>("the rebuild count");
+  s.x_at_build = r.get_vec3_array("positions at the last list build");
+  if (!s.x_at_build.empty() && s.x_at_build.size() != n) r.fail("positions at the last list build: count differs from the beads");
+  s.angle_at_build = r.get<double>("the drum angle at the last list build");
   const auto rot = r.get<std::uint8_t>("the rotation state");
   if (rot > 1) r.fail("rotation flag " + std::to_string(rot));
   c.rotation_started = rot == 1;

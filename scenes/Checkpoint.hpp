@@ -19,7 +19,7 @@
 
 namespace tumble {
 
-constexpr std::uint32_t kCheckpointFormat = 1;
+constexpr std::uint32_t kCheckpointFormat = 2;  // 2: positions and angle of the last list build
 
 // The run folder's counters at the checkpoint (scenes/RunFolder.cpp).
 struct RunCounters {

@@ -66,4 +66,7 @@ TEST(Determinism, RestoredStateContinuesBitForBit) {
   EXPECT_TRUE(same_bits(straight.x, second.beads().x));
   EXPECT_TRUE(same_bits(straight.v, second.beads().v));
   EXPECT_TRUE(same_bits(straight.w, second.beads().w));
+  World third = make_drum_world();
+  for (int s = 0; s < 1000; ++s) ASSERT_FALSE(third.step());
+  EXPECT_EQ(second.diagnostics().rebuilds, third.diagnostics().rebuilds);  // the same rebuild schedule
 }

@@ -50,10 +50,9 @@ void expect_same_run_folder(const std::string& a, const std::string& b) {
     EXPECT_EQ(read_bytes(a + "/snapshots/" + n), read_bytes(b + "/snapshots/" + n)) << n;
   EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(b) / "snapshots"), fs::directory_iterator{}),
             static_cast<long>(names.size()));
-  EXPECT_EQ(without_rebuilds(read_bytes(a + "/timeseries.csv")), without_rebuilds(read_bytes(b + "/timeseries.csv")));
-  // The final checkpoints agree in every bead, contact and counter (the rebuild count aside).
+  EXPECT_EQ(read_bytes(a + "/timeseries.csv"), read_bytes(b + "/timeseries.csv"));
+  // The final checkpoints agree in every bead, contact and counter.
   Checkpoint ca = read_checkpoint(a + "/checkpoint.bin"), cb = read_checkpoint(b + "/checkpoint.bin");
-  ca.world.rebuilds = cb.world.rebuilds = 0;
   EXPECT_EQ(encode_checkpoint(ca), encode_checkpoint(cb));
 }
 

@@ -98,7 +98,7 @@ TEST(CheckpointKill, TwentyFourRandomKillsThenResumeEqualsUninterruptedRun) {
   EXPECT_EQ(read_bytes(final_snapshot(out)), read_bytes(last)) << kills << " kills";
   for (const auto& e : fs::directory_iterator(fs::path(dir + "/straight") / "snapshots"))
     EXPECT_EQ(read_bytes(out + "/snapshots/" + e.path().filename().string()), read_bytes(e.path().string())) << e.path();
-  EXPECT_EQ(without_rebuilds(read_bytes(out + "/timeseries.csv")), without_rebuilds(read_bytes(dir + "/straight/timeseries.csv")));
+  EXPECT_EQ(read_bytes(out + "/timeseries.csv"), read_bytes(dir + "/straight/timeseries.csv"));
   RecordProperty("kills", kills);
   std::printf("uninterrupted run %.2f s wall; %d kills of one run; %d restarts of the chain\n", run_s, kills, completed);
 }

@@ -56,14 +56,4 @@ inline std::string read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// timeseries.csv without its last column (rebuilds): a resumed run rebuilds the contact
-// lists once at the restore, which shifts the rebuild schedule and so that count (never the
-// physics: every sum runs over touching contacts). docs/reliability.md.
-inline std::string without_rebuilds(const std::string& csv) {
-  std::string out, line;
-  std::istringstream in(csv);
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
-
 }  // namespace tumble::test
