@@ -98,6 +98,8 @@ class World {
   const WallCandidateList& wall_candidates() const { return walls_; }
   const std::vector<std::int64_t>& lost_bead_ids() const { return lost_ids_; }
   void request_rebuild() { rebuild_needed_ = true; }
+  // Gravity may change between steps (a settling ramp); m/s^2.
+  void set_gravity(const Eigen::Vector3d& g) { settings_.gravity_m_s2 = g; }
 
   // Checkpoints: the full dynamic state. import_state needs a World built the same way
   // (same materials, walls and settings); it throws std::invalid_argument otherwise.

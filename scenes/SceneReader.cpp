@@ -418,10 +418,11 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
 
   if (top.has("settling")) {
     const Section s = top.sub("settling");
-    s.allow_only({"max_time_s", "min_time_s", "kinetic_energy_per_bead_j"});
+    s.allow_only({"max_time_s", "min_time_s", "kinetic_energy_per_bead_j", "gravity_ramp_s"});
     scene.settling.max_time_s = s.number_or("max_time_s", 2.0, 0, 1e4, false, false, "s");
     scene.settling.min_time_s = s.number_or("min_time_s", 0.1, 0, scene.settling.max_time_s, false, false, "s");
     scene.settling.kinetic_energy_per_bead_j = s.number_or("kinetic_energy_per_bead_j", 1e-9, 0, 1, true, false, "J");
+    scene.settling.gravity_ramp_s = s.number_or("gravity_ramp_s", 0, 0, scene.settling.max_time_s, false, false, "s");
   }
   {
     const Section r = top.sub("rotation");

@@ -63,6 +63,8 @@ struct SettlingSettings {
   double max_time_s = 2.0;                // s
   double min_time_s = 0.1;                // s
   double kinetic_energy_per_bead_j = 1e-9;  // J: settled when mean KE per bead is below
+  double gravity_ramp_s = 0;  // s: gravity grows linearly from 0 over this time while settling,
+                              // for a gentler compaction of tall beds of soft beads; 0 = at once
 };
 
 struct RotationSettings {

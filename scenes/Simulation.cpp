@@ -107,6 +107,7 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
   ws.finder.skin_m = scene_.skin_m;
   ws.containment = {0.5 * scene_.drum.inner_diameter_m, 0.5 * scene_.drum.depth_m};
   ws.threads = threads >= 0 ? threads : scene_.threads;
+  full_gravity_ = ws.gravity_m_s2;
   world_ = std::make_unique<World>(ws, scene_.materials, scene_.pairs);
   const auto mat = [&](const std::string& n) { return scene_.material_index(n); };
   world_->add_wall({"shell", mat(scene_.drum.materials.shell), true, WallShape::TriangleMesh}, d.shell);
@@ -132,6 +133,8 @@ Simulation::SettleStep Simulation::settle_step() {
   const auto check_every = std::max<std::int64_t>(1, static_cast<std::int64_t>(0.01 / dt_.time_step_s));
   if (world_->time() < s.max_time_s) {
     r.stepped = true;
+    if (s.gravity_ramp_s > 0)  // a function of time only: a resumed settling ramps the same way
+      world_->set_gravity(full_gravity_ * std::min(1.0, (world_->time() + dt_.time_step_s) / s.gravity_ramp_s));
     r.result.problem = world_->step();
     if (r.result.problem) return r;
     if (world_->step_count() % check_every == 0 && world_->time() >= s.min_time_s) {
@@ -141,6 +144,7 @@ Simulation::SettleStep Simulation::settle_step() {
     if (!r.result.converged) return r;
   }
   r.done = true;
+  world_->set_gravity(full_gravity_);
   r.result.kinetic_energy_per_bead_j = world_->diagnostics().kinetic_energy_j / n;
   r.result.time_s = world_->time();
   start_rotation();

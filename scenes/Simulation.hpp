@@ -74,6 +74,7 @@ class Simulation {
   TimeStepChoice dt_;
   std::vector<std::int64_t> counts_;
   std::unique_ptr<World> world_;
+  Eigen::Vector3d full_gravity_{0.0, -9.81, 0.0};  // m/s^2, the World's gravity after settling
   bool rotation_started_ = false;
   double rotation_start_s_ = 0;
 };

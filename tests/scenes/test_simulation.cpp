@@ -92,3 +92,17 @@ TEST(Settling, QuickstartBedSettlesWithSmallOverlapAndNoBeadOutside) {
   }
   EXPECT_TRUE(sim.rotating());
 }
+
+TEST(Settling, GravityRampGrowsGravityThenRestoresIt) {
+  Scene s = read_scene(kScenes + "/quickstart.yaml");
+  s.settling.gravity_ramp_s = 0.1;
+  s.settling.min_time_s = 0.15;
+  Simulation sim(s);
+  for (int k = 0; k < 200; ++k) ASSERT_FALSE(sim.settle_step().result.problem);
+  const double t = sim.world().time();
+  EXPECT_NEAR(sim.world().settings().gravity_m_s2.y(), -9.81 * std::min(1.0, t / 0.1), 1e-12);
+  EXPECT_LT(sim.world().settings().gravity_m_s2.y(), 0.0);
+  const auto r = sim.settle();
+  ASSERT_FALSE(r.problem) << r.problem.message;
+  EXPECT_DOUBLE_EQ(sim.world().settings().gravity_m_s2.y(), -9.81);
+}
