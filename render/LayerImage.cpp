@@ -26,18 +26,12 @@ void validate(const RenderSettings& r, const Snapshot& s) {
     throw std::invalid_argument("px_per_mm must be > 0 (got " + std::to_string(r.px_per_mm) + ")");
   if (!(r.margin_mm >= 0)) throw std::invalid_argument("margin_mm must be >= 0");
   if (!(r.rim_width_mm >= 0)) throw std::invalid_argument("rim_width_mm must be >= 0");
-  if (!(s.drum.inner_diameter_m > 0) || !(s.drum.depth_m > 0))
-    throw std::invalid_argument("snapshot has no drum size (drum_inner_diameter_m, drum_depth_m must be > 0)");
 }
 
 Image render_layer(const Snapshot& s, const RenderSettings& r, Renderer* renderer) {
   validate(r, s);
   const ImageGeometry geo = image_geometry(s, r.px_per_mm, r.margin_mm);
-  View v;
-  v.width = geo.width;
-  v.height = geo.height;
-  v.px_per_mm = geo.px_per_mm;
-  v.axis_px = geo.axis_px;
+  View v = base_view(geo);
   v.inside = r.inside;
   v.outside = r.outside;
   v.rim = r.rim;

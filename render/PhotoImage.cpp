@@ -48,14 +48,8 @@ void validate(const PhotoSettings& p) {
 
 Image render_photo(const Snapshot& s, const PhotoSettings& p, Renderer* renderer) {
   validate(p);
-  if (!(s.drum.inner_diameter_m > 0) || !(s.drum.depth_m > 0))
-    throw std::invalid_argument("snapshot has no drum size (drum_inner_diameter_m, drum_depth_m must be > 0)");
   const ImageGeometry geo = image_geometry(s, p.px_per_mm, p.margin_mm);
-  View v;
-  v.width = geo.width;
-  v.height = geo.height;
-  v.px_per_mm = geo.px_per_mm;
-  v.axis_px = geo.axis_px;
+  View v = base_view(geo);
   v.lens_distance_mm = p.lens_distance_mm;
   v.light_direction = p.light_direction;
   v.ambient = p.ambient;
