@@ -15,9 +15,6 @@ class CellGridPairFinder {
   void find(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius, double skin,
             std::vector<std::pair<int, int>>& pairs);
 
-  // The bead order that walks the grid cell by cell (for cache-friendly renumbering).
-  const std::vector<int>& cell_order() const { return cell_beads_; }
-
  private:
   std::vector<int> cell_of_;      // per bead
   std::vector<int> cell_start_;   // CSR over cells

@@ -83,7 +83,6 @@ class World {
   StepProblem observe();
 
   const BeadState& beads() const { return beads_; }
-  BeadState& mutable_beads() { return beads_; }  // tests and insertion; forces a rebuild
   const WorldSettings& settings() const { return settings_; }
   const std::vector<Material>& materials() const { return materials_; }
   const DrumMotion& drum_motion() const { return motion_; }
@@ -97,7 +96,6 @@ class World {
   const BeadPairList& bead_pairs() const { return pairs_; }
   const WallCandidateList& wall_candidates() const { return walls_; }
   const std::vector<std::int64_t>& lost_bead_ids() const { return lost_ids_; }
-  void request_rebuild() { rebuild_needed_ = true; }
   // Gravity may change between steps (a settling ramp); m/s^2.
   void set_gravity(const Eigen::Vector3d& g) { settings_.gravity_m_s2 = g; }
 
