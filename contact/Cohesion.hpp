@@ -17,8 +17,8 @@ struct SimplifiedJkrCohesion {
 using CohesionLaw = std::variant<NoCohesion, SimplifiedJkrCohesion>;
 
 // Signed normal force, N, along +normal (negative = attractive).
-inline double cohesion_force(const NoCohesion&, const ContactConstants&, double) { return 0.0; }
-inline double cohesion_force(const SimplifiedJkrCohesion& law, const ContactConstants& c, double overlap) {
+TUMBLE_INLINE double cohesion_force(const NoCohesion&, const ContactConstants&, double) { return 0.0; }
+TUMBLE_INLINE double cohesion_force(const SimplifiedJkrCohesion& law, const ContactConstants& c, double overlap) {
   return -law.energy_density_j_m3 * M_PI * c.radius_star * overlap;
 }
 

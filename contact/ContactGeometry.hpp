@@ -6,6 +6,14 @@
 
 #include <cmath>
 
+// The contact laws are small functions composed into one per-contact pipeline that runs
+// millions of times a second; this makes sure the compiler inlines them into the force loop.
+#if defined(__GNUC__)
+#define TUMBLE_INLINE inline __attribute__((always_inline))
+#else
+#define TUMBLE_INLINE inline
+#endif
+
 namespace tumble {
 
 struct ContactGeometry {

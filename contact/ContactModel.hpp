@@ -42,10 +42,14 @@ struct BodyInertia {
   double inv_inertia_2 = 0;  // 0 for a wall
 };
 
-inline ContactForces evaluate_contact(const ContactModel& model, const ContactConstants& c,
-                                      const ContactGeometry& g, const RelativeMotion& m,
-                                      const BodyInertia& inertia, double dt,
-                                      ContactHistory& history) {
+// The pipeline with the slot laws as types: the engine's force loop picks the types once per
+// step (std::visit outside the loop), so every law is inlined into the loop.
+template <class Rolling, class Cohesion>
+TUMBLE_INLINE ContactForces evaluate_contact_laws(const Rolling& rolling, const Cohesion& cohesion,
+                                           bool clamp_normal_force, const ContactConstants& c,
+                                           const ContactGeometry& g, const RelativeMotion& m,
+                                           const BodyInertia& inertia, double dt,
+                                           ContactHistory& history) {
   const Eigen::Vector3d& n = g.normal;
   // Normal slot and damping slot.
   const HertzNormal hertz = hertz_normal(c, g.overlap);
@@ -53,8 +57,8 @@ inline ContactForces evaluate_contact(const ContactModel& model, const ContactCo
   const double damping_n = viscoelastic_damping_coefficient(c.beta, hertz.stiffness, c.mass_star);
   double f_n = hertz.force + damping_n * v_n;
   // Cohesion slot.
-  f_n += std::visit([&](const auto& law) { return cohesion_force(law, c, g.overlap); }, model.cohesion);
-  if (model.clamp_normal_force && f_n < 0) f_n = 0;
+  f_n += cohesion_force(cohesion, c, g.overlap);
+  if (clamp_normal_force && f_n < 0) f_n = 0;
   // Tangential slot.
   const Eigen::Vector3d v_t = m.velocity - v_n * n;
   const MindlinTangential t =
@@ -63,7 +67,7 @@ inline ContactForces evaluate_contact(const ContactModel& model, const ContactCo
   // Rolling slot.
   const RollingInput rin{c, g, m, f_n, hertz.stiffness, inertia.inv_inertia_1,
                          inertia.inv_inertia_2, dt, history.rolling_spring};
-  const RollingTorque r = std::visit([&](const auto& law) { return rolling_torque(law, rin); }, model.rolling);
+  const RollingTorque r = rolling_torque(rolling, rin);
   history.rolling_spring = r.spring;
 
   ContactForces out;
@@ -75,6 +79,18 @@ inline ContactForces evaluate_contact(const ContactModel& model, const ContactCo
   out.normal_force = f_n;
   out.sliding = t.sliding;
   return out;
+}
+
+// The same for a model held as variants (tests, single contacts).
+inline ContactForces evaluate_contact(const ContactModel& model, const ContactConstants& c,
+                                      const ContactGeometry& g, const RelativeMotion& m,
+                                      const BodyInertia& inertia, double dt,
+                                      ContactHistory& history) {
+  return std::visit(
+      [&](const auto& rolling, const auto& cohesion) {
+        return evaluate_contact_laws(rolling, cohesion, model.clamp_normal_force, c, g, m, inertia, dt, history);
+      },
+      model.rolling, model.cohesion);
 }
 
 }  // namespace tumble

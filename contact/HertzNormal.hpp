@@ -12,7 +12,7 @@ struct HertzNormal {
   double stiffness = 0;  // S_n, N/m
 };
 
-inline HertzNormal hertz_normal(const ContactConstants& c, double overlap) {
+TUMBLE_INLINE HertzNormal hertz_normal(const ContactConstants& c, double overlap) {
   const double root = std::sqrt(c.radius_star * overlap);
   return {4.0 / 3.0 * c.youngs_star * root * overlap, 2.0 * c.youngs_star * root};
 }

@@ -18,7 +18,7 @@ struct MindlinTangential {
   bool sliding = false;    // the Coulomb limit was reached
 };
 
-inline Eigen::Vector3d rotate_into_plane(const Eigen::Vector3d& v, const Eigen::Vector3d& n) {
+TUMBLE_INLINE Eigen::Vector3d rotate_into_plane(const Eigen::Vector3d& v, const Eigen::Vector3d& n) {
   const double len2 = v.squaredNorm();
   if (len2 == 0) return v;
   Eigen::Vector3d p = v - v.dot(n) * n;
@@ -35,13 +35,13 @@ struct MindlinSpring {
   double damping = 0;    // N s/m, <= 0
 };
 
-inline MindlinSpring mindlin_spring(const ContactConstants& c, double normal_stiffness, double normal_damping) {
+TUMBLE_INLINE MindlinSpring mindlin_spring(const ContactConstants& c, double normal_stiffness, double normal_damping) {
   return {c.tangential_stiffness_ratio * normal_stiffness, c.sqrt_tangential_stiffness_ratio * normal_damping};
 }
 
 // normal_force: the total normal force (elastic + damping) used for the Coulomb limit; a
 // negative value (the unclamped damping pulling near the end of a contact) allows no friction.
-inline MindlinTangential mindlin_tangential(const ContactConstants& c, const MindlinSpring& spring,
+TUMBLE_INLINE MindlinTangential mindlin_tangential(const ContactConstants& c, const MindlinSpring& spring,
                                             double normal_force, const Eigen::Vector3d& n,
                                             const Eigen::Vector3d& v_t, double dt,
                                             const Eigen::Vector3d& spring_before) {

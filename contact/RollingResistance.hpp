@@ -46,14 +46,14 @@ struct RollingInput {
   Eigen::Vector3d spring_before;  // EPSD history, N m
 };
 
-inline RollingTorque rolling_torque(const NoRollingResistance&, const RollingInput&) { return {}; }
+TUMBLE_INLINE RollingTorque rolling_torque(const NoRollingResistance&, const RollingInput&) { return {}; }
 
-inline RollingTorque rolling_torque(const ConstantDirectionalTorque& law, const RollingInput& in) {
+TUMBLE_INLINE RollingTorque rolling_torque(const ConstantDirectionalTorque& law, const RollingInput& in) {
   RollingTorque out;
   const double w = in.m.spin.norm();
   const double fn = std::max(in.normal_force, 0.0);
   if (w == 0 || fn == 0) return out;
-  const Eigen::Vector3d dir = in.m.spin / w;
+  const Eigen::Vector3d dir = in.m.spin * (1.0 / w);
   double m1 = in.c.rolling_friction * fn * in.g.arm1;
   double m2 = in.c.rolling_friction * fn * in.g.arm2;
   if (law.clamp) {
@@ -69,7 +69,7 @@ inline RollingTorque rolling_torque(const ConstantDirectionalTorque& law, const 
   return out;
 }
 
-inline RollingTorque rolling_torque(const ElasticPlasticSpringDashpot& law, const RollingInput& in) {
+TUMBLE_INLINE RollingTorque rolling_torque(const ElasticPlasticSpringDashpot& law, const RollingInput& in) {
   RollingTorque out;
   const Eigen::Vector3d& n = in.g.normal;
   const Eigen::Vector3d w_r = in.m.spin - in.m.spin.dot(n) * n;

@@ -12,9 +12,18 @@
 
 namespace tumble {
 
+// Constants of one candidate pair that depend only on the two beads (filled by the World at
+// each list build).
+struct PairConstants {
+  double radius_star = 0;       // R*, m
+  double mass_star = 0;         // m*, kg
+  double inv_min_diameter = 0;  // 1 / (2 min(R1, R2)), 1/m, for the overlap check
+};
+
 // Bead-bead Verlet list, sorted by (i, j), i < j.
 struct BeadPairList {
   std::vector<std::pair<int, int>> pair;
+  std::vector<PairConstants> constants;
   std::vector<ContactHistory> history;
   std::vector<std::uint8_t> touching;  // in contact at the last force evaluation
   // Per-step results of the force stage for the second bead, read by the accumulation stage.

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 namespace tumble {
 
@@ -127,6 +128,7 @@ void World::detect() {
   if (rebuild_needed_ || skin_used_up()) {
     finder_->rebuild(beads_.x, beads_.radius, scratch_pairs_, scratch_walls_);
     pairs_.rebuild(scratch_pairs_, beads_.size());
+    fill_pair_constants();
     walls_.rebuild(scratch_walls_, beads_.size());
     x_at_build_ = beads_.x;
     angle_at_build_ = drum_angle();
@@ -136,7 +138,27 @@ void World::detect() {
   times_.detect += omp_get_wtime() - t0;
 }
 
+void World::fill_pair_constants() {
+  // Per-candidate constants, once per list build instead of every step.
+  const auto& b = beads_;
+  pairs_.constants.resize(pairs_.size());
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const auto [i, j] = pairs_.pair[k];
+    PairConstants& pc = pairs_.constants[k];
+    pc.radius_star = effective_radius(b.radius[i], b.radius[j]);
+    pc.mass_star = effective_mass(b.mass[i], b.mass[j]);
+    pc.inv_min_diameter = 1.0 / (2.0 * std::min(b.radius[i], b.radius[j]));
+  }
+}
+
 void World::update_contacts_and_forces() {
+  // The slot laws are chosen once here, so the loop below has them inlined.
+  std::visit([&](const auto& rolling, const auto& cohesion) { update_contacts_and_forces_with(rolling, cohesion); },
+             settings_.model.rolling, settings_.model.cohesion);
+}
+
+template <class Rolling, class Cohesion>
+void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion) {
   // Each bead (static blocks of beads per thread) evaluates its own pairs (those where it is
   // the first bead, i < j) and its wall candidates, and sums them at once; the other side of
   // each pair is summed per bead in accumulate_forces. Every sum runs in a fixed order, so the
@@ -144,7 +166,7 @@ void World::update_contacts_and_forces() {
   const double t0 = omp_get_wtime();
   const double dt = settings_.time_step_s;
   auto& b = beads_;
-  const ContactModel& model = settings_.model;
+  const bool clamp = settings_.model.clamp_normal_force;
   const Eigen::Vector3d wall_spin(0, 0, drum_omega());
   const double now = time_;
   double worst = 0;
@@ -166,7 +188,7 @@ void World::update_contacts_and_forces() {
       }
       const double dist = std::sqrt(dist2);
       ContactGeometry g;
-      g.normal = d / dist;  // from j (body 2) to i (body 1)
+      g.normal = d * (1.0 / dist);  // from j (body 2) to i (body 1)
       g.overlap = sum_r - dist;
       g.arm1 = b.radius[i] - 0.5 * g.overlap;
       g.arm2 = b.radius[j] - 0.5 * g.overlap;
@@ -174,15 +196,17 @@ void World::update_contacts_and_forces() {
       m.velocity = b.v[i] - b.v[j] + b.w[i].cross(-g.arm1 * g.normal) - b.w[j].cross(g.arm2 * g.normal);
       m.spin = b.w[i] - b.w[j];
       ContactConstants c = coefficients(b.material[i], b.material[j]);
-      c.radius_star = effective_radius(b.radius[i], b.radius[j]);
-      c.mass_star = effective_mass(b.mass[i], b.mass[j]);
-      const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], b.inv_inertia[j]}, dt, pairs_.history[k]);
+      const PairConstants& pc = pairs_.constants[k];
+      c.radius_star = pc.radius_star;
+      c.mass_star = pc.mass_star;
+      const ContactForces f = evaluate_contact_laws(rolling, cohesion, clamp, c, g, m, {b.inv_inertia[i], b.inv_inertia[j]},
+                                                    dt, pairs_.history[k]);
       pairs_.touching[k] = 1;
       pairs_.force_on_i[k] = f.force_on_1;
       pairs_.torque_on_j[k] = f.torque_on_2;
       f_i += f.force_on_1;
       t_i += f.torque_on_1;
-      worst = std::max(worst, g.overlap / (2.0 * std::min(b.radius[i], b.radius[j])));
+      worst = std::max(worst, g.overlap * pc.inv_min_diameter);
     }
     for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
       const int body = walls_.pair[k].second;
@@ -219,7 +243,8 @@ void World::update_contacts_and_forces() {
         const Eigen::Vector3d wall_velocity = wall_spin.cross(hit.point);
         m.velocity = b.v[i] + b.w[i].cross(-g.arm1 * g.normal) - wall_velocity;
         m.spin = b.w[i] - wall_spin;
-        const ContactForces f = evaluate_contact(model, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
+        const ContactForces f =
+            evaluate_contact_laws(rolling, cohesion, clamp, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
         f_i += f.force_on_1;
         t_i += f.torque_on_1;
         worst = std::max(worst, hit.overlap / (2.0 * b.radius[i]));

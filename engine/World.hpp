@@ -110,6 +110,9 @@ class World {
     return coeff_[static_cast<std::size_t>(mat_a) * materials_.size() + mat_b];
   }
   bool skin_used_up() const;
+  void fill_pair_constants();
+  template <class Rolling, class Cohesion>
+  void update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion);
   void remove_lost_beads(const std::vector<std::uint8_t>& keep);
 
   WorldSettings settings_;

@@ -78,6 +78,7 @@ void World::import_state(const WorldState& s) {
     for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, at_build);
     finder_->rebuild(s.x_at_build, beads_.radius, scratch_pairs_, scratch_walls_);
     pairs_.rebuild(scratch_pairs_, n);
+    fill_pair_constants();
     walls_.rebuild(scratch_walls_, n);
     for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, motion_.transform(time_));
     x_at_build_ = s.x_at_build;

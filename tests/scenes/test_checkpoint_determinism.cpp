@@ -21,7 +21,7 @@ namespace {
 // nothing else. To update it, run
 //   OMP_NUM_THREADS=1 build/tests/test_scenes --gtest_filter='DeterminismHash.*'
 // read the "position hash" line it prints, check the physics tests still pass, and paste it here.
-constexpr std::uint64_t kRecordedPositionHash = 0x19bcecbab915da3dull;  // the engine after the force-stage restructuring
+constexpr std::uint64_t kRecordedPositionHash = 0x35b7fd9335527f6cull;  // slot laws inlined, pair constants per list build
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
 std::uint64_t position_hash(int threads) {
