@@ -14,6 +14,8 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <numeric>
+#include <random>
 #include <vector>
 
 using namespace tumble;
@@ -24,11 +26,15 @@ int main(int argc, char** argv) {
   int steps = 2000, repeats = 3;
   std::vector<int> threads{1, 2};
   double settle_max = -1;
+  bool shuffle = false;
+  int reorder = -1;
   app.add_option("scene", scene_file)->required();
   app.add_option("--steps", steps, "rotating steps per measurement");
   app.add_option("--repeats", repeats, "measurements per thread count");
   app.add_option("--threads", threads, "thread counts")->delimiter(',');
   app.add_option("--settle", settle_max, "override settling.max_time_s, s");
+  app.add_flag("--shuffle", shuffle, "put the settled beads in a random memory order before timing (what lost locality costs)");
+  app.add_option("--reorder", reorder, "override reorder_every_rebuilds (0 = never sort by cell)");
   CLI11_PARSE(app, argc, argv);
 
   Scene scene = read_scene(scene_file);
@@ -36,6 +42,7 @@ int main(int argc, char** argv) {
     scene.settling.max_time_s = settle_max;
     scene.settling.min_time_s = std::min(scene.settling.min_time_s, settle_max);
   }
+  if (reorder >= 0) scene.reorder_every_rebuilds = reorder;
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scene, threads.back());
   const auto settled = sim.settle();
@@ -44,6 +51,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   World& w = sim.world();
+  if (shuffle) {
+    std::vector<int> order(w.beads().size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), std::mt19937(12345));
+    w.reorder_beads(order);
+  }
   // One warm-up stretch in the rotating state.
   for (int s = 0; s < std::min(steps, 500); ++s) w.step();
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

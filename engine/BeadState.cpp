@@ -29,7 +29,22 @@ void keep_only(std::vector<T>& a, const std::vector<std::uint8_t>& keep) {
     if (keep[i]) a[k++] = a[i];
   a.resize(k);
 }
+template <class T>
+void gather(std::vector<T>& a, const std::vector<int>& order) {
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = a[order[k]];
+  a.swap(out);
+}
+
 }  // namespace
+
+void BeadState::permute(const std::vector<int>& order) {
+  gather(x, order); gather(v, order); gather(w, order);
+  gather(force, order); gather(torque, order);
+  gather(radius, order); gather(mass, order); gather(inv_mass, order);
+  gather(inv_inertia, order); gather(material, order);
+  gather(id, order); gather(cls, order); gather(first_wall_contact_s, order);
+}
 
 std::vector<int> BeadState::compact(const std::vector<std::uint8_t>& keep) {
   std::vector<int> map(size(), -1);

@@ -43,6 +43,8 @@ struct BeadState {
   void add(const BeadSpec& b);
   // Keeps the beads with keep[i] true, in order; returns old index -> new index (-1 removed).
   std::vector<int> compact(const std::vector<std::uint8_t>& keep);
+  // Reorders the beads: bead order[k] moves to index k (order is a permutation).
+  void permute(const std::vector<int>& order);
 };
 
 }  // namespace tumble

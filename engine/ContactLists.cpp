@@ -64,34 +64,59 @@ void WallCandidateList::rebuild(WallCandidates& found, std::size_t beads) {
 }
 
 void remap_beads(BeadPairList& list, const std::vector<int>& map) {
-  std::size_t k = 0;
+  // Map, drop removed beads, keep i < j (a pair whose beads swap roles gets its history
+  // negated: the spring is body 1's displacement relative to body 2, and the rolling spring
+  // body 1's torque), then sort again by (i, j).
+  struct Entry {
+    std::pair<int, int> pair;
+    ContactHistory history;
+    std::uint8_t touching;
+  };
+  std::vector<Entry> kept;
+  kept.reserve(list.pair.size());
+  bool sorted = true;
   for (std::size_t a = 0; a < list.pair.size(); ++a) {
-    const int i = map[list.pair[a].first], j = map[list.pair[a].second];
+    int i = map[list.pair[a].first], j = map[list.pair[a].second];
     if (i < 0 || j < 0) continue;
-    list.pair[k] = {i, j};
-    list.history[k] = list.history[a];
-    list.touching[k] = list.touching[a];
-    ++k;
+    ContactHistory h = list.history[a];
+    if (i > j) {
+      std::swap(i, j);
+      h.tangential_spring = -h.tangential_spring;
+      h.rolling_spring = -h.rolling_spring;
+    }
+    if (!kept.empty() && !(kept.back().pair < std::make_pair(i, j))) sorted = false;
+    kept.push_back({{i, j}, h, list.touching[a]});
   }
-  list.pair.resize(k);
-  list.history.resize(k);
-  list.touching.resize(k);
+  if (!sorted) std::sort(kept.begin(), kept.end(), [](const Entry& p, const Entry& q) { return p.pair < q.pair; });
+  list.pair.resize(kept.size());
+  list.history.resize(kept.size());
+  list.touching.resize(kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    list.pair[k] = kept[k].pair;
+    list.history[k] = kept[k].history;
+    list.touching[k] = kept[k].touching;
+  }
 }
 
 void remap_beads(WallCandidateList& list, const std::vector<int>& map) {
-  std::size_t k = 0;
-  for (std::size_t a = 0; a < list.pair.size(); ++a) {
-    const int i = map[list.pair[a].first];
-    if (i < 0) continue;
-    list.pair[k] = {i, list.pair[a].second};
-    list.slots[k] = list.slots[a];
-    list.touching[k] = list.touching[a];
-    ++k;
+  std::vector<std::size_t> kept;
+  kept.reserve(list.pair.size());
+  for (std::size_t a = 0; a < list.pair.size(); ++a)
+    if (map[list.pair[a].first] >= 0) kept.push_back(a);
+  const auto key = [&](std::size_t a) { return std::make_pair(map[list.pair[a].first], list.pair[a].second); };
+  std::stable_sort(kept.begin(), kept.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  std::vector<std::pair<int, int>> pair(kept.size());
+  std::vector<std::array<WallContactSlot, WallCandidateList::kSlots>> slots(kept.size());
+  std::vector<std::uint8_t> touching(kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    pair[k] = key(kept[k]);
+    slots[k] = list.slots[kept[k]];
+    touching[k] = list.touching[kept[k]];
   }
-  list.pair.resize(k);
-  list.slots.resize(k);
-  list.touching.resize(k);
-  list.triangle_start.assign(k + 1, 0);  // stale until the rebuild that must follow
+  list.pair.swap(pair);
+  list.slots.swap(slots);
+  list.touching.swap(touching);
+  list.triangle_start.assign(list.pair.size() + 1, 0);  // stale until the rebuild that must follow
   list.triangles.clear();
 }
 

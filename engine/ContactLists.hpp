@@ -62,7 +62,8 @@ struct WallCandidateList {
   void rebuild(WallCandidates& found, std::size_t beads);
 };
 
-// Applies an old -> new bead index map (-1 = removed) to a sorted list, dropping removed beads.
+// Applies an old -> new bead index map (-1 = removed; any permutation of the rest) to a
+// sorted list, dropping removed beads; the list stays sorted and keeps every history.
 void remap_beads(BeadPairList& list, const std::vector<int>& map);
 void remap_beads(WallCandidateList& list, const std::vector<int>& map);
 

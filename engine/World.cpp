@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
@@ -126,6 +127,8 @@ bool World::skin_used_up() const {
 void World::detect() {
   const double t0 = omp_get_wtime();
   if (rebuild_needed_ || skin_used_up()) {
+    const int every = settings_.reorder_every_rebuilds;
+    if (every > 0 && rebuilds_ > 0 && rebuilds_ % every == 0) reorder_beads(cell_order());
     finder_->rebuild(beads_.x, beads_.radius, scratch_pairs_, scratch_walls_);
     pairs_.rebuild(scratch_pairs_, beads_.size());
     fill_pair_constants();
@@ -136,6 +139,50 @@ void World::detect() {
     ++rebuilds_;
   }
   times_.detect += omp_get_wtime() - t0;
+}
+
+std::vector<int> World::cell_order() const {
+  const auto& b = beads_;
+  const std::size_t n = b.size();
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  if (n == 0) return order;
+  Eigen::Vector3d lo = b.x[0];
+  double r_max = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    lo = lo.cwiseMin(b.x[i]);
+    r_max = std::max(r_max, b.radius[i]);
+  }
+  const double cell = 2 * r_max + settings_.finder.skin_m;
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d c = (b.x[i] - lo) / cell;
+    key[i] = (static_cast<std::uint64_t>(c.y()) << 42) | (static_cast<std::uint64_t>(c.x()) << 21) |
+             static_cast<std::uint64_t>(c.z());
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int p, int q) { return key[p] < key[q]; });
+  return order;
+}
+
+void World::reorder_beads(const std::vector<int>& order) {
+  if (order.size() != beads_.size()) throw std::invalid_argument("reorder_beads: order has the wrong size");
+  std::vector<int> map(order.size(), -1);  // old index -> new index
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const int old = order[k];
+    if (old < 0 || static_cast<std::size_t>(old) >= order.size() || map[old] >= 0)
+      throw std::invalid_argument("reorder_beads: order is not a permutation");
+    map[old] = static_cast<int>(k);
+  }
+  beads_.permute(order);
+  remap_beads(pairs_, map);
+  remap_beads(walls_, map);
+  if (x_at_build_.size() == order.size()) {
+    std::vector<Eigen::Vector3d> x(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) x[k] = x_at_build_[order[k]];
+    x_at_build_.swap(x);
+  }
+  finder_->reset_beads();
+  rebuild_needed_ = true;  // the per-bead CSR offsets are stale until the next build
 }
 
 void World::fill_pair_constants() {

@@ -99,6 +99,14 @@ class World {
   // Gravity may change between steps (a settling ramp); m/s^2.
   void set_gravity(const Eigen::Vector3d& g) { settings_.gravity_m_s2 = g; }
 
+  // Reorders the beads in memory (bead order[k] becomes bead k; ids stay) and remaps every
+  // contact and its history. The engine does this itself by grid cell (settings); public for
+  // benchmarks that measure what memory order costs.
+  void reorder_beads(const std::vector<int>& order);
+  // The beads' order by grid cell of the contact search (cells of the largest diameter plus
+  // the skin; depth fastest, then x, then y), ties by index.
+  std::vector<int> cell_order() const;
+
   // Checkpoints: the full dynamic state. import_state needs a World built the same way
   // (same materials, walls and settings); it throws std::invalid_argument otherwise.
   WorldState export_state() const;

@@ -23,6 +23,8 @@ struct WorldSettings {
   double max_overlap_ratio = 0.05;  // 1: an overlap above this fraction of the smaller
                                     // bead's diameter stops the run
   int threads = 0;                  // OpenMP threads; 0 = OpenMP's default
+  int reorder_every_rebuilds = 50;  // beads are sorted by grid cell (memory locality) at every
+                                    // this many list builds; 0 = never
 };
 
 }  // namespace tumble

@@ -195,7 +195,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
   if (!root.IsMap()) throw InputError(file, 1, "", "a scene file is a YAML map of sections (name, drum, classes, ...)");
   Section top(root, file, "");
   top.allow_only({"name", "include", "materials", "pairs", "contact", "drum", "classes", "index_class", "fill",
-                  "settling", "rotation", "time_step", "duration", "output", "skin_mm", "seed", "threads"});
+                  "settling", "rotation", "time_step", "duration", "output", "skin_mm", "reorder_every_rebuilds", "seed", "threads"});
   scene.name = top.has("name") ? top.text("name") : fs::path(file).stem().string();
   std::string resolved = text;
 
@@ -459,6 +459,8 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
     scene.output.checkpoint_wall_interval_s = o.number_or("checkpoint_wall_interval_s", 600, 0, 1e7, true, false, "s");
   }
   scene.skin_m = 1e-3 * top.number_or("skin_mm", 0.3, 0, 100, true, false, "mm");
+  if (top.has("reorder_every_rebuilds"))
+    scene.reorder_every_rebuilds = static_cast<int>(top.integer("reorder_every_rebuilds", 0, 1000000));
   if (top.has("seed")) scene.seed = static_cast<std::uint64_t>(top.integer("seed", 0, std::numeric_limits<long long>::max()));
   if (top.has("threads")) scene.threads = static_cast<int>(top.integer("threads", 0, 1024));
   return scene;

@@ -109,6 +109,7 @@ struct Scene {
   OutputSettings output;
   double skin_m = 3e-4;              // m, Verlet skin
   std::uint64_t seed = 1;
+  int reorder_every_rebuilds = 50;  // beads sorted by grid cell at every this many list builds; 0 = never
   int threads = 0;
   std::string resolved_text;         // the scene as read, includes merged (for the run folder)
 

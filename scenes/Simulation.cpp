@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace tumble {
@@ -105,6 +106,7 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
   ws.time_step_s = dt_.time_step_s;
   ws.model = scene_.model;
   ws.finder.skin_m = scene_.skin_m;
+  ws.reorder_every_rebuilds = scene_.reorder_every_rebuilds;
   ws.containment = {0.5 * scene_.drum.inner_diameter_m, 0.5 * scene_.drum.depth_m};
   ws.threads = threads >= 0 ? threads : scene_.threads;
   full_gravity_ = ws.gravity_m_s2;
@@ -198,14 +200,19 @@ Snapshot Simulation::snapshot(bool with_contacts) const {
   for (const auto& c : scene_.classes) s.classes.push_back({c.name, c.diameter_m, c.material, c.colour});
   s.index_class = scene_.index_class;
   s.resize(b.size());
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    s.id[i] = b.id[i];
-    s.cls[i] = b.cls[i];
-    s.radius[i] = b.radius[i];
-    s.position[i] = b.x[i];
-    s.velocity[i] = b.v[i];
-    s.spin[i] = b.w[i];
-    s.first_wall_contact_s[i] = b.first_wall_contact_s[i];
+  // In id order: the engine reorders its beads for locality now and then.
+  std::vector<std::size_t> by_id(b.size());
+  std::iota(by_id.begin(), by_id.end(), std::size_t{0});
+  std::sort(by_id.begin(), by_id.end(), [&](std::size_t p, std::size_t q) { return b.id[p] < b.id[q]; });
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::size_t i = by_id[k];
+    s.id[k] = b.id[i];
+    s.cls[k] = b.cls[i];
+    s.radius[k] = b.radius[i];
+    s.position[k] = b.x[i];
+    s.velocity[k] = b.v[i];
+    s.spin[k] = b.w[i];
+    s.first_wall_contact_s[k] = b.first_wall_contact_s[i];
   }
   if (with_contacts) s.contacts = w.touching_bead_pairs();
   return s;

@@ -14,9 +14,12 @@ TARGETS=("$@")
 ((${#TARGETS[@]})) || TARGETS=(scene snapshot dump mesh checkpoint)
 CXX_FUZZ=${CXX_FUZZ:-$(command -v clang++-14 || command -v clang++)}
 B=${FUZZ_BUILD_DIR:-build-fuzz}
-cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCMAKE_CXX_COMPILER="$CXX_FUZZ" \
-  -DTUMBLE_FUZZ=ON -DTUMBLE_SANITIZE=ON -DTUMBLE_BUILD_TESTS=OFF >/dev/null
+# FUZZ_CONFIGURED=1: $B is already configured with the fuzz targets (scripts/check-sanitized.sh).
+if [ "${FUZZ_CONFIGURED:-0}" != 1 ]; then
+  cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+    -DCMAKE_CXX_COMPILER="$CXX_FUZZ" \
+    -DTUMBLE_FUZZ=ON -DTUMBLE_SANITIZE=ON -DTUMBLE_BUILD_TESTS=OFF >/dev/null
+fi
 extra=(); [[ " ${TARGETS[*]} " == *" checkpoint "* ]] && extra=(make_checkpoint_seed)
 cmake --build "$B" -j"${JOBS:-$(nproc)}" --target "${TARGETS[@]/#/fuzz_}" "${extra[@]}"
 if ((${#extra[@]})) && [ ! -e fuzz/corpus/checkpoint/small.bin ]; then

@@ -6,6 +6,11 @@ PKGS=(build-essential cmake pkg-config
       libosmesa6-dev libpng-dev libgtest-dev libgmock-dev
       libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       libcairo2-dev)
+# --check: also clang with its sanitizer, libFuzzer and OpenMP runtimes, for the sanitized
+# test suite and the fuzz targets (scripts/check-sanitized.sh, called by scripts/test.sh).
+if [ "${1:-}" = "--check" ]; then
+  PKGS+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

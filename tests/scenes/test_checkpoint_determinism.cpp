@@ -21,7 +21,7 @@ namespace {
 // nothing else. To update it, run
 //   OMP_NUM_THREADS=1 build/tests/test_scenes --gtest_filter='DeterminismHash.*'
 // read the "position hash" line it prints, check the physics tests still pass, and paste it here.
-constexpr std::uint64_t kRecordedPositionHash = 0x35b7fd9335527f6cull;  // slot laws inlined, pair constants per list build
+constexpr std::uint64_t kRecordedPositionHash = 0x8a6b4b955a43553eull;  // id order; beads sorted by cell every 50 list builds
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
 std::uint64_t position_hash(int threads) {
@@ -32,7 +32,7 @@ std::uint64_t position_hash(int threads) {
   sim.start_rotation();
   for (int s = 0; s < kSteps / 2; ++s) EXPECT_FALSE(sim.world().step());
   EXPECT_GT(sim.world().diagnostics().bead_contacts, 50);  // a bed, not a gas
-  const auto& x = sim.world().beads().x;
+  const std::vector<Eigen::Vector3d> x = sim.snapshot(false).position;  // id order
   return fnv1a64(x.data(), x.size() * sizeof(x[0]));
 }
 
