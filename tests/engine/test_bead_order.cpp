@@ -16,21 +16,7 @@ using namespace tumble::test;
 
 namespace {
 
-World make_bed() {
-  World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0});
-  w.add_wall({"shell", 1, true, WallShape::TriangleMesh}, cylinder_mesh(0.02, 0.01, 64));
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  int id = 0;
-  for (double x = -0.016; x < 0.016; x += 2.05e-3)
-    for (double y = -0.016; y < 0.004; y += 2.05e-3)
-      for (double z = -0.0035; z < 0.004; z += 2.05e-3)
-        if (x * x + y * y < 0.017 * 0.017) w.add_bead(bead(id++, 1e-3 * (1 + 0.02 * u(rng)), {x, y, z}, {0.2 * u(rng), -0.3, 0.1 * u(rng)}));
-  DrumMotion m;
-  m.speed_rpm = 30;
-  w.set_drum_motion(m);
-  return w;
-}
+World make_bed() { return drum_bed_world(5); }
 
 std::map<std::int64_t, std::pair<Eigen::Vector3d, Eigen::Vector3d>> by_id(const World& w) {
   std::map<std::int64_t, std::pair<Eigen::Vector3d, Eigen::Vector3d>> out;
