@@ -97,12 +97,18 @@ void World::integrate_positions() {
   const double dt = settings_.time_step_s, h = 0.5 * dt;
   const std::size_t n = beads_.size();
   auto& b = beads_;
-#pragma omp parallel for schedule(static)
+  // The largest move since the last list build is found here, in the same pass (detect()).
+  const bool track = x_at_build_.size() == n;
+  double worst = 0;
+#pragma omp parallel for reduction(max : worst) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     b.v[i] += b.force[i] * (b.inv_mass[i] * h);
     b.w[i] += b.torque[i] * (b.inv_inertia[i] * h);
     b.x[i] += b.v[i] * dt;
+    if (track) worst = std::max(worst, (b.x[i] - x_at_build_[i]).squaredNorm());
   }
+  max_move2_ = worst;
+  max_move_known_ = track;
   times_.integrate += omp_get_wtime() - t0;
 }
 
@@ -117,6 +123,7 @@ bool World::skin_used_up() const {
   const double limit = 0.5 * settings_.finder.skin_m;
   if (std::abs(drum_angle() - angle_at_build_) * max_wall_reach_ > limit) return true;
   const double limit2 = limit * limit;
+  if (max_move_known_) return max_move2_ > limit2;
   double worst = 0;
   const std::size_t n = beads_.size();
 #pragma omp parallel for reduction(max : worst) schedule(static)
@@ -126,7 +133,9 @@ bool World::skin_used_up() const {
 
 void World::detect() {
   const double t0 = omp_get_wtime();
-  if (rebuild_needed_ || skin_used_up()) {
+  const bool rebuild = rebuild_needed_ || skin_used_up();
+  max_move_known_ = false;  // only the detect() right after integrate_positions() may use it
+  if (rebuild) {
     const int every = settings_.reorder_every_rebuilds;
     if (every > 0 && rebuilds_ > 0 && rebuilds_ % every == 0) reorder_beads(cell_order());
     finder_->rebuild(beads_.x, beads_.radius, scratch_pairs_, scratch_walls_);
@@ -189,7 +198,9 @@ void World::fill_pair_constants() {
   // Per-candidate constants, once per list build instead of every step.
   const auto& b = beads_;
   pairs_.constants.resize(pairs_.size());
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+  const std::size_t np = pairs_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < np; ++k) {
     const auto [i, j] = pairs_.pair[k];
     PairConstants& pc = pairs_.constants[k];
     pc.radius_star = effective_radius(b.radius[i], b.radius[j]);
@@ -333,12 +344,29 @@ void World::integrate_velocities() {
   const double h = 0.5 * settings_.time_step_s;
   auto& b = beads_;
   const std::size_t n = b.size();
-#pragma omp parallel for schedule(static)
+  // observe()'s checks are found in the same pass: the first bead with a non-finite state and
+  // whether any bead left the drum.
+  const Containment& box = settings_.containment;
+  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+  int outside = 0;
+#pragma omp parallel for reduction(min : bad) reduction(max : outside) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     b.v[i] += b.force[i] * (b.inv_mass[i] * h);
     b.w[i] += b.torque[i] * (b.inv_inertia[i] * h);
+    if (!b.x[i].allFinite() || !b.v[i].allFinite() || !b.w[i].allFinite()) bad = std::min<std::int64_t>(bad, i);
+    if (box.radius_m > 0 && outside_drum(b.x[i], b.radius[i])) outside = 1;
   }
+  first_non_finite_ = bad;
+  any_outside_ = outside != 0;
   times_.integrate += omp_get_wtime() - t0;
+}
+
+bool World::outside_drum(const Eigen::Vector3d& x, double radius) const {
+  // More than one diameter outside the containment cylinder.
+  const Containment& box = settings_.containment;
+  const double margin = 2 * radius;
+  const double limit = box.radius_m + margin;
+  return x.x() * x.x() + x.y() * x.y() > limit * limit || std::abs(x.z()) > box.half_depth_m + margin;
 }
 
 StepProblem World::observe() {
@@ -346,11 +374,8 @@ StepProblem World::observe() {
   StepProblem problem;
   const auto& b = beads_;
   const std::size_t n = b.size();
-  // NaN anywhere in the state.
-  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
-#pragma omp parallel for reduction(min : bad) schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (!b.x[i].allFinite() || !b.v[i].allFinite() || !b.w[i].allFinite()) bad = std::min<std::int64_t>(bad, i);
+  // NaN anywhere in the state (found by integrate_velocities).
+  const std::int64_t bad = first_non_finite_;
   if (bad != std::numeric_limits<std::int64_t>::max()) {
     problem.kind = StepProblem::Kind::NotANumber;
     problem.step = step_;
@@ -396,20 +421,12 @@ StepProblem World::observe() {
     problem.message = s.str();
   }
   // Beads that left the drum.
-  const Containment& box = settings_.containment;
-  if (!problem && box.radius_m > 0) {
+  if (!problem && any_outside_) {
     std::vector<std::uint8_t> keep(n, 1);
-    bool any = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double margin = 2 * b.radius[i];
-      const double rxy2 = b.x[i].x() * b.x[i].x() + b.x[i].y() * b.x[i].y();
-      const double limit = box.radius_m + margin;
-      if (rxy2 > limit * limit || std::abs(b.x[i].z()) > box.half_depth_m + margin) {
-        keep[i] = 0;
-        any = true;
-      }
-    }
-    if (any) remove_lost_beads(keep);
+    for (std::size_t i = 0; i < n; ++i)
+      if (outside_drum(b.x[i], b.radius[i])) keep[i] = 0;
+    any_outside_ = false;
+    remove_lost_beads(keep);
   }
   times_.observe += omp_get_wtime() - t0;
   return problem;

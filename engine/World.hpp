@@ -20,6 +20,7 @@
 #include "engine/WorldState.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -118,6 +119,7 @@ class World {
     return coeff_[static_cast<std::size_t>(mat_a) * materials_.size() + mat_b];
   }
   bool skin_used_up() const;
+  bool outside_drum(const Eigen::Vector3d& x, double radius) const;
   void fill_pair_constants();
   template <class Rolling, class Cohesion>
   void update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion);
@@ -137,6 +139,10 @@ class World {
   WallCandidates scratch_walls_;
   std::vector<Eigen::Vector3d> x_at_build_;
   double angle_at_build_ = 0;
+  double max_move2_ = 0;          // m^2, largest squared move since the last build ...
+  bool max_move_known_ = false;   // ... as found by the last integrate_positions()
+  std::int64_t first_non_finite_ = std::numeric_limits<std::int64_t>::max();  // from integrate_velocities()
+  bool any_outside_ = false;      // a bead left the drum (integrate_velocities())
   double max_wall_reach_ = 0;
   bool rebuild_needed_ = true;
   double time_ = 0;

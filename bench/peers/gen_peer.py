@@ -2,7 +2,7 @@
 """Generates the LIGGGHTS peer inputs for Tumble's benchmark scenes.
 
   gen_peer.py decks                 write bench/peers/in.<scene> (committed, all scenes)
-  gen_peer.py work SCENE [--seed S] write bench/peers/work/<scene>/: ASCII STL meshes
+  gen_peer.py work SCENE [--seed S] [--out DIR] write bench/peers/work/<scene>/: ASCII STL meshes
                                     (converted from Tumble's binary STL / OBJ, still in mm;
                                     the decks scale them by 0.001) and the initial beads
                                     (beads.data, LAMMPS granular data file, metres)
@@ -260,9 +260,9 @@ def beads(scene, seed):
     return "\n".join(lines) + "\n"
 
 
-def work(scene, seed):
+def work(scene, seed, out=None):
     s = SCENES[scene]
-    out = os.path.join(HERE, "work", scene)
+    out = out or os.path.join(HERE, "work", scene)
     os.makedirs(os.path.join(out, "meshes"), exist_ok=True)
     src = os.path.join(ROOT, mesh_dir(scene))
     for name in ("shell", "front", "rear"):
@@ -281,7 +281,8 @@ if __name__ == "__main__":
                 f.write(deck(sc))
     elif len(sys.argv) >= 3 and sys.argv[1] == "work":
         seed = int(sys.argv[sys.argv.index("--seed") + 1]) if "--seed" in sys.argv else 1
-        work(sys.argv[2], seed)
+        out = sys.argv[sys.argv.index("--out") + 1] if "--out" in sys.argv else None
+        work(sys.argv[2], seed, out)
     elif len(sys.argv) >= 3 and sys.argv[1] == "tumble-scene":
         print(TUMBLE_SCENE[sys.argv[2]])
     elif len(sys.argv) >= 3 and sys.argv[1] == "mesh-args":
