@@ -21,7 +21,13 @@ struct MindlinTangential {
 TUMBLE_INLINE Eigen::Vector3d rotate_into_plane(const Eigen::Vector3d& v, const Eigen::Vector3d& n) {
   const double len2 = v.squaredNorm();
   if (len2 == 0) return v;
-  Eigen::Vector3d p = v - v.dot(n) * n;
+  const double vn = v.dot(n);
+  const Eigen::Vector3d p = v - vn * n;
+  // Length kept: p sqrt(|v|^2 / |p|^2) = p / sqrt(1 - r), r = (v.n)^2 / |v|^2. Between two steps
+  // the normal turns little and r is tiny: then the series 1 + r/2 + 3r^2/8 is exact in double
+  // precision (the next term, 5r^3/16, is below 1e-18) and saves a square root.
+  const double r = vn * vn / len2;
+  if (r < 1e-6) return p * (1.0 + r * (0.5 + 0.375 * r));
   const double p2 = p.squaredNorm();
   if (p2 == 0) return Eigen::Vector3d::Zero();
   return p * std::sqrt(len2 / p2);

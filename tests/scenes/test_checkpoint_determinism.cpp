@@ -21,7 +21,7 @@ namespace {
 // nothing else. To update it, run
 //   OMP_NUM_THREADS=1 build/tests/test_scenes --gtest_filter='DeterminismHash.*'
 // read the "position hash" line it prints, check the physics tests still pass, and paste it here.
-constexpr std::uint64_t kRecordedPositionHash = 0x8a6b4b955a43553eull;  // id order; beads sorted by cell every 50 list builds
+constexpr std::uint64_t kRecordedPositionHash = 0x3330b11ae84ed8eeull;  // id order, cell sort, spring rotation by series
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
 std::uint64_t position_hash(int threads) {
