@@ -232,39 +232,53 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
 #pragma omp parallel for reduction(max : worst) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
-    for (int k = pairs_.first_start[i]; k < pairs_.first_start[i + 1]; ++k) {
-      const int j = pairs_.pair[k].second;
-      const Eigen::Vector3d d = b.x[i] - b.x[j];
-      const double sum_r = b.radius[i] + b.radius[j];
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= sum_r * sum_r) {
-        if (pairs_.touching[k]) {  // the contact broke: its history goes
+    // Candidates in chunks: first a branch-free pass that finds the touching ones (the test
+    // is unpredictable, and a mispredicted branch per candidate costs more than the test),
+    // then the contact laws on those only.
+    constexpr int kChunk = 32;
+    const int k_end = pairs_.first_start[i + 1];
+    for (int base = pairs_.first_start[i]; base < k_end; base += kChunk) {
+      const int end = std::min(k_end, base + kChunk);
+      int touching[kChunk];
+      int count = 0;
+      for (int k = base; k < end; ++k) {
+        const int j = pairs_.pair[k].second;
+        const double sum_r = b.radius[i] + b.radius[j];
+        const bool touch = (b.x[i] - b.x[j]).squaredNorm() < sum_r * sum_r;
+        touching[count] = k;
+        count += touch;
+        if (!touch && pairs_.touching[k]) {  // the contact broke: its history goes
           pairs_.touching[k] = 0;
           pairs_.history[k] = ContactHistory{};
         }
-        continue;
       }
-      const double dist = std::sqrt(dist2);
-      ContactGeometry g;
-      g.normal = d * (1.0 / dist);  // from j (body 2) to i (body 1)
-      g.overlap = sum_r - dist;
-      g.arm1 = b.radius[i] - 0.5 * g.overlap;
-      g.arm2 = b.radius[j] - 0.5 * g.overlap;
-      RelativeMotion m;
-      m.velocity = b.v[i] - b.v[j] + b.w[i].cross(-g.arm1 * g.normal) - b.w[j].cross(g.arm2 * g.normal);
-      m.spin = b.w[i] - b.w[j];
-      ContactConstants c = coefficients(b.material[i], b.material[j]);
-      const PairConstants& pc = pairs_.constants[k];
-      c.radius_star = pc.radius_star;
-      c.mass_star = pc.mass_star;
-      const ContactForces f = evaluate_contact_laws(rolling, cohesion, clamp, c, g, m, {b.inv_inertia[i], b.inv_inertia[j]},
-                                                    dt, pairs_.history[k]);
-      pairs_.touching[k] = 1;
-      pairs_.force_on_i[k] = f.force_on_1;
-      pairs_.torque_on_j[k] = f.torque_on_2;
-      f_i += f.force_on_1;
-      t_i += f.torque_on_1;
-      worst = std::max(worst, g.overlap * pc.inv_min_diameter);
+      for (int q = 0; q < count; ++q) {
+        const int k = touching[q];
+        const int j = pairs_.pair[k].second;
+        const Eigen::Vector3d d = b.x[i] - b.x[j];
+        const double sum_r = b.radius[i] + b.radius[j];
+        const double dist = std::sqrt(d.squaredNorm());
+        ContactGeometry g;
+        g.normal = d * (1.0 / dist);  // from j (body 2) to i (body 1)
+        g.overlap = sum_r - dist;
+        g.arm1 = b.radius[i] - 0.5 * g.overlap;
+        g.arm2 = b.radius[j] - 0.5 * g.overlap;
+        RelativeMotion m;
+        m.velocity = b.v[i] - b.v[j] + b.w[i].cross(-g.arm1 * g.normal) - b.w[j].cross(g.arm2 * g.normal);
+        m.spin = b.w[i] - b.w[j];
+        ContactConstants c = coefficients(b.material[i], b.material[j]);
+        const PairConstants& pc = pairs_.constants[k];
+        c.radius_star = pc.radius_star;
+        c.mass_star = pc.mass_star;
+        const ContactForces f = evaluate_contact_laws(rolling, cohesion, clamp, c, g, m,
+                                                      {b.inv_inertia[i], b.inv_inertia[j]}, dt, pairs_.history[k]);
+        pairs_.touching[k] = 1;
+        pairs_.force_on_i[k] = f.force_on_1;
+        pairs_.torque_on_j[k] = f.torque_on_2;
+        f_i += f.force_on_1;
+        t_i += f.torque_on_1;
+        worst = std::max(worst, g.overlap * pc.inv_min_diameter);
+      }
     }
     for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
       const int body = walls_.pair[k].second;
@@ -272,6 +286,9 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
       const int tri0 = walls_.triangle_start[k];
       finder_->wall_contacts(body, b.x[i], b.radius[i], walls_.triangles.data() + tri0,
                              walls_.triangle_start[k + 1] - tri0, hits);
+      bool any_hit = false;
+      for (int h = 0; h < hits.count; ++h) any_hit |= hits.hit[h].overlap > 0;
+      if (!any_hit && !walls_.touching[k]) continue;  // not touching, and no slot to clear
       const auto old = walls_.slots[k];
       auto& slots = walls_.slots[k];
       slots = {};
@@ -305,7 +322,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
             evaluate_contact_laws(rolling, cohesion, clamp, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
         f_i += f.force_on_1;
         t_i += f.torque_on_1;
-        worst = std::max(worst, hit.overlap / (2.0 * b.radius[i]));
+        worst = std::max(worst, hit.overlap * (0.5 / b.radius[i]));
       }
       walls_.touching[k] = used > 0;
       if (used > 0 && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
