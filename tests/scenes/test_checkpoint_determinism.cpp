@@ -21,7 +21,14 @@ namespace {
 // nothing else. To update it, run
 //   OMP_NUM_THREADS=1 build/tests/test_scenes --gtest_filter='DeterminismHash.*'
 // read the "position hash" line it prints, check the physics tests still pass, and paste it here.
-constexpr std::uint64_t kRecordedPositionHash = 0x3330b11ae84ed8eeull;  // id order, cell sort, spring rotation by series
+// gcc and clang do not produce the same bits (both agree between 1 and 2 threads): one hash
+// per compiler; the clang one is from the sanitized build (scripts/check-sanitized.sh, the
+// same test in build-check/tests/test_scenes).
+#if defined(__clang__)
+constexpr std::uint64_t kRecordedPositionHash = 0xa990b8cf80b54224ull;  // clang 14, -O1, ASan + UBSan
+#else
+constexpr std::uint64_t kRecordedPositionHash = 0x3330b11ae84ed8eeull;  // gcc 12, -O3: id order, cell sort, spring rotation by series
+#endif
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
 std::uint64_t position_hash(int threads) {
