@@ -115,7 +115,28 @@ std::vector<TriangleMesh> load_meshes(const std::string& path, double metres_per
   // "No meshes remaining" error).
   const unsigned flags = aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices |
                          aiProcess_Triangulate | aiProcess_SortByPType;
-  const aiScene* scene = importer.ReadFile(path, flags);
+  // Read without post-processing first and check the faces: assimp's post-processing steps
+  // abort the process on a face index beyond the vertex list (a malformed PLY found by
+  // fuzz_mesh), so such a file must be refused before they run.
+  const aiScene* raw = importer.ReadFile(path, 0);
+  if (raw == nullptr)
+    throw InputError(path, 0, "", std::string("cannot read mesh file: ") + importer.GetErrorString());
+  for (unsigned mi = 0; mi < raw->mNumMeshes; ++mi) {
+    const aiMesh* am = raw->mMeshes[mi];
+    if (am == nullptr || (am->mNumVertices > 0 && am->mVertices == nullptr) || (am->mNumFaces > 0 && am->mFaces == nullptr))
+      throw InputError(path, 0, "", "mesh " + std::to_string(mi) + " has no vertex or face data");
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr)
+        throw InputError(path, 0, "", "mesh " + std::to_string(mi) + ": face " + std::to_string(f) + " has no vertices");
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= am->mNumVertices)
+          throw InputError(path, 0, "", "mesh " + std::to_string(mi) + ": face " + std::to_string(f) + " refers to vertex " +
+                                            std::to_string(face.mIndices[k]) + ", but the mesh has " +
+                                            std::to_string(am->mNumVertices) + " vertices");
+    }
+  }
+  const aiScene* scene = importer.ApplyPostProcessing(flags);
   if (scene == nullptr)
     throw InputError(path, 0, "", std::string("cannot read mesh file: ") + importer.GetErrorString());
 
