@@ -247,9 +247,11 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
         const bool touch = (b.x[i] - b.x[j]).squaredNorm() < sum_r * sum_r;
         touching[count] = k;
         count += touch;
-        if (!touch && pairs_.touching[k]) {  // the contact broke: its history goes
+        if (!touch && pairs_.touching[k]) {  // the contact broke: its history and forces go
           pairs_.touching[k] = 0;
           pairs_.history[k] = ContactHistory{};
+          pairs_.force_on_i[k].setZero();  // so accumulate_forces may sum every entry
+          pairs_.torque_on_j[k].setZero();
         }
       }
       for (int q = 0; q < count; ++q) {
@@ -345,8 +347,7 @@ void World::accumulate_forces() {
   for (std::size_t j = 0; j < n; ++j) {
     Eigen::Vector3d f = b.force[j], t = b.torque[j];
     for (int e = pairs_.second_start[j]; e < pairs_.second_start[j + 1]; ++e) {
-      const int k = pairs_.second_entry[e];
-      if (!pairs_.touching[k]) continue;
+      const int k = pairs_.second_entry[e];  // a pair not touching holds zero force and torque
       f -= pairs_.force_on_i[k];
       t += pairs_.torque_on_j[k];
     }
