@@ -17,7 +17,6 @@ namespace tumble {
 struct PairConstants {
   double radius_star = 0;       // R*, m
   double mass_star = 0;         // m*, kg
-  double inv_min_diameter = 0;  // 1 / (2 min(R1, R2)), 1/m, for the overlap check
 };
 
 // Bead-bead Verlet list, sorted by (i, j), i < j.

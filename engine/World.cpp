@@ -205,7 +205,6 @@ void World::fill_pair_constants() {
     PairConstants& pc = pairs_.constants[k];
     pc.radius_star = effective_radius(b.radius[i], b.radius[j]);
     pc.mass_star = effective_mass(b.mass[i], b.mass[j]);
-    pc.inv_min_diameter = 1.0 / (2.0 * std::min(b.radius[i], b.radius[j]));
   }
 }
 
@@ -279,7 +278,9 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
         pairs_.torque_on_j[k] = f.torque_on_2;
         f_i += f.force_on_1;
         t_i += f.torque_on_1;
-        worst = std::max(worst, g.overlap * pc.inv_min_diameter);
+        // Overlap over the smaller diameter; the division only when the maximum grows.
+        const double d_min = 2.0 * std::min(b.radius[i], b.radius[j]);
+        if (g.overlap > worst * d_min) worst = g.overlap / d_min;
       }
     }
     for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
@@ -324,7 +325,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
             evaluate_contact_laws(rolling, cohesion, clamp, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
         f_i += f.force_on_1;
         t_i += f.torque_on_1;
-        worst = std::max(worst, hit.overlap * (0.5 / b.radius[i]));
+        if (hit.overlap > worst * 2.0 * b.radius[i]) worst = hit.overlap / (2.0 * b.radius[i]);
       }
       walls_.touching[k] = used > 0;
       if (used > 0 && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
