@@ -407,12 +407,20 @@ StepProblem World::observe() {
     // Find the bead (serial, only on failure).
     double worst = 0;
     std::int64_t who = -1;
+    std::size_t where = 0;     // index of that bead
+    std::string partner;       // what it overlaps
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
       if (!pairs_.touching[k]) continue;
       const auto [i, j] = pairs_.pair[k];
       const double ov = b.radius[i] + b.radius[j] - (b.x[i] - b.x[j]).norm();
       const double r = ov / (2 * std::min(b.radius[i], b.radius[j]));
-      if (r > worst) { worst = r; who = b.id[b.radius[i] <= b.radius[j] ? i : j]; }
+      if (r > worst) {
+        worst = r;
+        const int small = b.radius[i] <= b.radius[j] ? i : j;
+        who = b.id[small];
+        where = small;
+        partner = "bead " + std::to_string(b.id[small == i ? j : i]);
+      }
     }
     for (std::size_t k = 0; k < walls_.size(); ++k) {
       if (!walls_.touching[k]) continue;
@@ -424,7 +432,12 @@ StepProblem World::observe() {
         finder_->wall_contacts(walls_.pair[k].second, b.x[i], b.radius[i], 0.0, hits);
         for (int h = 0; h < hits.count; ++h) {
           const double r = hits.hit[h].overlap / (2 * b.radius[i]);
-          if (r > worst) { worst = r; who = b.id[i]; }
+          if (r > worst) {
+            worst = r;
+            who = b.id[i];
+            where = i;
+            partner = "wall '" + wall_bodies_[walls_.pair[k].second].name + "'";
+          }
         }
         break;
       }
@@ -435,8 +448,13 @@ StepProblem World::observe() {
     problem.value = last_max_overlap_;
     std::ostringstream s;
     s << "bead " << who << " overlaps by " << 100 * last_max_overlap_ << " % of its diameter at step "
-      << step_ << " (t = " << time_ << " s), above the limit of " << 100 * settings_.max_overlap_ratio
-      << " %; hint: reduce the time step, or check the fill and the wall meshes";
+      << step_ << " (t = " << time_ << " s), above the limit of " << 100 * settings_.max_overlap_ratio << " %";
+    if (who >= 0) {
+      const Eigen::Vector3d& x = b.x[where];
+      s << "; its worst contact is with " << partner << ", at x = (" << 1e3 * x.x() << ", " << 1e3 * x.y() << ", "
+        << 1e3 * x.z() << ") mm, speed " << b.v[where].norm() << " m/s";
+    }
+    s << "; hint: reduce the time step, or check the fill and the wall meshes";
     problem.message = s.str();
   }
   // Beads that left the drum.

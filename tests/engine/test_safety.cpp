@@ -47,6 +47,7 @@ TEST(Safety, ExcessiveOverlapStopsNamingBeadAndStep) {
   EXPECT_NEAR(p.value, 0.125, 0.01);
   EXPECT_NE(p.message.find("bead 4"), std::string::npos) << p.message;
   EXPECT_NE(p.message.find("step 1"), std::string::npos) << p.message;
+  EXPECT_NE(p.message.find("worst contact is with bead 3"), std::string::npos) << p.message;
 }
 
 TEST(Safety, NotANumberStopsNamingTheBead) {
