@@ -139,9 +139,7 @@ void World::detect() {
     const int every = settings_.reorder_every_rebuilds;
     if (every > 0 && rebuilds_ > 0 && rebuilds_ % every == 0) reorder_beads(cell_order());
     finder_->rebuild(beads_.x, beads_.radius, scratch_pairs_, scratch_walls_);
-    pairs_.rebuild(scratch_pairs_, beads_.size());
-    fill_pair_constants();
-    walls_.rebuild(scratch_walls_, beads_.size());
+    adopt_found_lists();
     x_at_build_ = beads_.x;
     angle_at_build_ = drum_angle();
     rebuild_needed_ = false;
@@ -185,13 +183,15 @@ void World::reorder_beads(const std::vector<int>& order) {
   beads_.permute(order);
   remap_beads(pairs_, map);
   remap_beads(walls_, map);
-  if (x_at_build_.size() == order.size()) {
-    std::vector<Eigen::Vector3d> x(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) x[k] = x_at_build_[order[k]];
-    x_at_build_.swap(x);
-  }
   finder_->reset_beads();
-  rebuild_needed_ = true;  // the per-bead CSR offsets are stale until the next build
+  x_at_build_.clear();     // the next detect() builds the lists anew ...
+  rebuild_needed_ = true;  // ... as the per-bead CSR offsets are stale
+}
+
+void World::adopt_found_lists() {
+  pairs_.rebuild(scratch_pairs_, beads_.size());
+  fill_pair_constants();
+  walls_.rebuild(scratch_walls_, beads_.size());
 }
 
 void World::fill_pair_constants() {

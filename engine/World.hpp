@@ -120,6 +120,9 @@ class World {
   }
   bool skin_used_up() const;
   bool outside_drum(const Eigen::Vector3d& x, double radius) const;
+  // Takes the finder's candidates (scratch_pairs_, scratch_walls_) as the contact lists,
+  // carrying the history over, and fills the per-pair constants.
+  void adopt_found_lists();
   void fill_pair_constants();
   template <class Rolling, class Cohesion>
   void update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion);

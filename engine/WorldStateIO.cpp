@@ -77,9 +77,7 @@ void World::import_state(const WorldState& s) {
     at_build.linear() = Eigen::AngleAxisd(s.angle_at_build, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, at_build);
     finder_->rebuild(s.x_at_build, beads_.radius, scratch_pairs_, scratch_walls_);
-    pairs_.rebuild(scratch_pairs_, n);
-    fill_pair_constants();
-    walls_.rebuild(scratch_walls_, n);
+    adopt_found_lists();
     for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, motion_.transform(time_));
     x_at_build_ = s.x_at_build;
     angle_at_build_ = s.angle_at_build;
