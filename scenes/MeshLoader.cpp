@@ -9,6 +9,7 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <vector>
 #include <sstream>
@@ -43,13 +44,18 @@ bool degenerate(const TriangleMesh& m, const std::array<int, 3>& t) {
 // assimp's PLY reader can block for ever on a malformed header (found by fuzz_mesh: an
 // element line with extra fields). PLY headers are checked here first, line by line, and
 // anything but the vertex / face / edge elements with scalar or list properties is refused.
+// assimp picks its PLY reader by the extension alone, whatever the first line says (found by
+// fuzz_mesh: a '.ply' file starting 'pLy' hung it), so a '.ply' file must start with the magic
+// line 'ply' and its header is always checked.
 void check_ply_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line.substr(0, 3) != "ply") return;  // not PLY: assimp decides
+  const auto fail = [&](int n, const std::string& why) { throw InputError(path, n, "", "PLY header: " + why); };
+  std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "ply") fail(1, "a PLY file must begin with the line 'ply'");
   static const std::set<std::string> types = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
                                               "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
-  const auto fail = [&](int n, const std::string& why) { throw InputError(path, n, "", "PLY header: " + why); };
   bool in_element = false;
   for (int n = 2; n <= 1000; ++n) {
     if (!std::getline(in, line)) fail(n, "the file ends before 'end_header'");
@@ -102,7 +108,14 @@ std::vector<TriangleMesh> load_meshes(const std::string& path, double metres_per
     if (probe.peek() == std::ifstream::traits_type::eof())
       throw InputError(path, 0, "", "mesh file is empty");
   }
-  check_ply_header(path);
+  // Only the formats that are tested and fuzzed are read: for any other extension assimp
+  // guesses the format from the bytes, and a reader picked that way is not checked here.
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".stl" && ext != ".obj" && ext != ".ply")
+    throw InputError(path, 0, "", std::string("mesh format '").append(ext).append(
+                                      "' is not supported: the file name must end in .stl, .obj or .ply"));
+  if (ext == ".ply") check_ply_header(path);
 
   Assimp::Importer importer;
   // Drop normals (and everything else but positions and faces) before welding, so that

@@ -3,7 +3,10 @@
 # UndefinedBehaviorSanitizer and libFuzzer coverage (build-check), then
 #   1. the whole test suite under the sanitizers (any report fails its test);
 #   2. a short run of every fuzz target from the committed seed corpus (FUZZ_SECONDS each,
-#      default 20), through scripts/fuzz.sh, which fails on a crash, hang or report.
+#      default 20), through scripts/fuzz.sh, which fails on a crash, hang or report. The
+#      runs use a fixed random seed (FUZZ_SEED, default 1), so the inputs CI tries are the
+#      ones a local run of this script tried first: a finding is reproducible, and a new one
+#      comes from a change, not from the draw. The exploring runs are the long ones.
 # One build serves both, so the sanitizers cost one extra build, not two. docs/reliability.md.
 # The long fuzz runs are `scripts/fuzz.sh 600`; the sanitized suite alone is scripts/sanitize.sh.
 set -euo pipefail
@@ -26,5 +29,5 @@ echo "check-sanitized: build $((built - start)) s" >&2
 )
 tested=$(date +%s)
 echo "check-sanitized: sanitized test suite $((tested - built)) s" >&2
-FUZZ_BUILD_DIR="$B" FUZZ_CONFIGURED=1 JOBS="$JOBS" bash scripts/fuzz.sh "${FUZZ_SECONDS:-20}"
+FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_BUILD_DIR="$B" FUZZ_CONFIGURED=1 JOBS="$JOBS" bash scripts/fuzz.sh "${FUZZ_SECONDS:-20}"
 echo "check-sanitized: short fuzz runs $(($(date +%s) - tested)) s" >&2

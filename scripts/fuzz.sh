@@ -5,6 +5,7 @@
 # copied into build-fuzz/corpus/TARGET, which grows there (the repository is not written).
 # A crash, hang (> 10 s for one input), sanitizer report or allocation above 2 GB stops a
 # target and leaves the input in build-fuzz/artifacts/; the script then exits 1.
+# FUZZ_SEED=N fixes libFuzzer's random seed (scripts/check-sanitized.sh does, for CI).
 # Prints one line per target: executions, corpus size, coverage. docs/reliability.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,12 +36,19 @@ for t in "${TARGETS[@]}"; do
   cp -n fuzz/corpus/"$t"/* "$B/corpus/$t/" 2>/dev/null || true
   log="$B/fuzz_$t.log"
   max_len=16384; [ "$t" = mesh ] && max_len=65536
+  seed=(); [ -n "${FUZZ_SEED:-}" ] && seed=(-seed="$FUZZ_SEED")
   if nice "$B/fuzz/fuzz_$t" "$B/corpus/$t" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
-       -malloc_limit_mb=2048 -max_len=$max_len -print_final_stats=1 -artifact_prefix="$B/artifacts/${t}-" \
+       -malloc_limit_mb=2048 -max_len=$max_len -print_final_stats=1 "${seed[@]}" -artifact_prefix="$B/artifacts/${t}-" \
        >"$log" 2>&1; then
     result=ok
   else
     result="FAILED (see $log, input in $B/artifacts/)"; status=1
+    # Show the finding where only this script's output survives (CI).
+    echo "---- fuzz_$t: the end of $log" >&2
+    grep -v -E '^(#[0-9]+\s+(NEW|REDUCE|pulse|INITED)|INFO:)' "$log" | tail -40 >&2
+    for a in "$B/artifacts/${t}"-*; do
+      [ -f "$a" ] && { echo "---- $a (base64)" >&2; base64 -w 0 "$a" | head -c 20000 >&2; echo >&2; }
+    done
   fi
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")

@@ -295,6 +295,19 @@ std::vector<Case> cases() {
   c.push_back(mesh_case("shell_not_centred", "shell not centred on z = 0", [](DrumMeshes& m) {
                           for (auto& v : m.shell.vertices) v.z() += 0.002;
                         }, "shell.obj", {"centred"}));
+  c.push_back({"mesh_ply_without_magic", "PLY shell whose first line is `pLy` (fuzz_mesh: hung assimp)", [] {
+                 const fs::path s = mesh_scene("mesh_ply_without_magic", [](DrumMeshes&) {},
+                                               edit(kMeshDrum, "shell.obj", "shell.ply"));
+                 write(s.parent_path() / "shell.ply",
+                       "pLy\nformat ascii 1.0\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n");
+                 return s.parent_path() / "shell.ply";
+               }, "run", {"PLY header", "'ply'"}});
+  c.push_back({"mesh_unsupported_format", "shell mesh with an extension other than .stl, .obj, .ply", [] {
+                 const fs::path s = mesh_scene("mesh_unsupported_format", [](DrumMeshes&) {},
+                                               edit(kMeshDrum, "shell.obj", "shell.off"));
+                 write(s.parent_path() / "shell.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+                 return s.parent_path() / "shell.off";
+               }, "run", {"not supported", ".stl, .obj or .ply"}});
   c.push_back({"mesh_bad_units", "mesh units `inch`", [] {
                  const fs::path s = mesh_scene("mesh_bad_units", [](DrumMeshes&) {}, edit(kMeshDrum, "units: mm", "units: inch"));
                  return s;

@@ -18,6 +18,19 @@ std::string write_ply(const std::string& name, const std::string& header_extra) 
     << "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
   return path.string();
 }
+
+// load_mesh(path) must throw an InputError naming path, with `needle` in its message and,
+// when line > 0, that line.
+void expect_refused(const std::string& path, const std::string& needle, int line = 0) {
+  try {
+    load_mesh(path, 1.0);
+    FAIL() << "no error for " << path;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    if (line > 0) EXPECT_EQ(e.line(), line);
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
 }  // namespace
 
 TEST(PlyHeader, WellFormedTriangleLoads) {
@@ -27,15 +40,7 @@ TEST(PlyHeader, WellFormedTriangleLoads) {
 
 TEST(PlyHeader, MalformedElementLineIsRefusedNotHung) {
   // The fuzzer's case: an element line with extra fields made assimp block in fread.
-  const std::string path = write_ply("tumble_fav.ply", "element fav 1 0 0\n");
-  try {
-    load_mesh(path, 1.0);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.line(), 7);
-    EXPECT_NE(std::string(e.what()).find("element"), std::string::npos) << e.what();
-  }
+  expect_refused(write_ply("tumble_fav.ply", "element fav 1 0 0\n"), "element", 7);
 }
 
 TEST(PlyHeader, UnknownPropertyTypeAndMissingEndAreRefused) {
@@ -53,11 +58,27 @@ TEST(PlyBody, FacesWithoutVerticesAreRefusedBeforeAssimpsPostProcessingAborts) {
       << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
          "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n"
          "3 0 2 1\n3 0 1 3\x02ply\nformat ascii 10.\nelement vertex 4\nproperty float x\nprope2rty\n3 0 3 2 f\n";
-  try {
-    load_mesh(path, 1.0);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_NE(std::string(e.what()).find("face"), std::string::npos) << e.what();
-  }
+  expect_refused(path, "face");
+}
+
+TEST(PlyHeader, FileWithoutTheMagicLineIsRefusedNotHung) {
+  // fuzz_mesh's case (CI): a '.ply' file starting 'pLy'. assimp picks its PLY reader by the
+  // extension, skipped the header check (which only looked at files starting 'ply') and hung.
+  const auto path = (std::filesystem::temp_directory_path() / "tumble_magic.ply").string();
+  std::ofstream(path, std::ios::binary)
+      << "pLy\nformat ascii 1.0\nelement  face 4\nproperty list uchar int\xffvertex_indices\nend_header\n3 0 1 2\n";
+  expect_refused(path, "'ply'", 1);
+}
+
+TEST(MeshFormat, OnlyStlObjAndPlyAreRead) {
+  // Any other extension would let assimp guess the reader from the bytes.
+  const auto path = (std::filesystem::temp_directory_path() / "tumble_shell.mesh").string();
+  std::ofstream(path) << "ply\nformat ascii 1.0\nend_header\n";
+  expect_refused(path, ".stl, .obj or .ply");
+  // The case of the extension does not matter.
+  const auto upper = (std::filesystem::temp_directory_path() / "tumble_ok_upper.PLY").string();
+  std::ofstream(upper) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                          "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                          "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_EQ(load_mesh(upper, 1.0).triangles.size(), 1u);
 }
