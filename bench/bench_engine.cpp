@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   double settle_max = -1;
   bool shuffle = false;
   int reorder = -1;
+  double rayleigh_fraction = -1;
   app.add_option("scene", scene_file)->required();
   app.add_option("--steps", steps, "rotating steps per measurement");
   app.add_option("--repeats", repeats, "measurements per thread count");
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--settle", settle_max, "override settling.max_time_s, s");
   app.add_flag("--shuffle", shuffle, "put the settled beads in a random memory order before timing (what lost locality costs)");
   app.add_option("--reorder", reorder, "override reorder_every_rebuilds (0 = never sort by cell)");
+  app.add_option("--rayleigh-fraction", rayleigh_fraction, "override time_step.rayleigh_fraction (same step for every size)")
+      ->check(CLI::Range(1e-3, 1.0));
   CLI11_PARSE(app, argc, argv);
 
   Scene scene = read_scene(scene_file);
@@ -43,6 +46,7 @@ int main(int argc, char** argv) {
     scene.settling.min_time_s = std::min(scene.settling.min_time_s, settle_max);
   }
   if (reorder >= 0) scene.reorder_every_rebuilds = reorder;
+  if (rayleigh_fraction > 0) scene.time_step.rayleigh_fraction = rayleigh_fraction;
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scene, threads.back());
   const auto settled = sim.settle();

@@ -12,6 +12,11 @@ index_class: dense
 fill: {counts: {dense: 55884, light: 57381}, initial_state: mixed}
 settling: {max_time_s: 1.0, min_time_s: 0.4, gravity_ramp_s: 0.25}
 rotation: {speed_rpm: 3}
-time_step: {rayleigh_fraction: 0.4}
+# Half the paper's 0.4 of Rayleigh: at 0.4 this bed, twice as deep as the 1/8 beds, is beyond
+# the stability bound of its stiffest contacts (about 1.6 in the settled bed, where 1 is the
+# guaranteed limit): the bottom beads jitter and spin, the kinetic energy stays at 1.6e-5 J
+# instead of decaying, and settling stops on a 5.3 % overlap at t = 0.405 s. At 0.2 it
+# settles cleanly (docs/performance.md, "The 113k bed").
+time_step: {rayleigh_fraction: 0.2}
 duration: {seconds: 120}
 seed: 1

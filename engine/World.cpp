@@ -499,6 +499,7 @@ WorldDiagnostics World::diagnostics() const {
   d.max_overlap_ratio = last_max_overlap_;
   d.beads_lost = static_cast<std::int64_t>(lost_ids_.size());
   d.rebuilds = rebuilds_;
+  d.stability = contact_stability();
   return d;
 }
 

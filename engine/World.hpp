@@ -15,6 +15,7 @@
 #include "engine/BeadState.hpp"
 #include "engine/BulletContactFinder.hpp"
 #include "engine/ContactLists.hpp"
+#include "engine/ContactStability.hpp"
 #include "engine/DrumMotion.hpp"
 #include "engine/WorldSettings.hpp"
 #include "engine/WorldState.hpp"
@@ -53,6 +54,7 @@ struct WorldDiagnostics {
   double max_overlap_ratio = 0;     // largest overlap over the smaller diameter, last step
   std::int64_t beads_lost = 0;      // removed since the start
   std::int64_t rebuilds = 0;        // candidate-list rebuilds since the start
+  ContactStability stability;       // the step against the stiffest contacts (ContactStability.hpp)
 };
 
 struct StageTimes {  // s, wall clock, accumulated
@@ -92,6 +94,9 @@ class World {
   double drum_angle() const { return motion_.angle(time_); }
   double drum_omega() const { return motion_.omega(time_); }
   WorldDiagnostics diagnostics() const;  // computes kinetic energy (serial, deterministic)
+  // The step against the stiffness of the present contacts (one pass over the contact lists;
+  // ContactStability.hpp). Part of diagnostics().
+  ContactStability contact_stability() const;
   const StageTimes& stage_times() const { return times_; }
   std::vector<std::pair<std::int64_t, std::int64_t>> touching_bead_pairs() const;  // by id
   const BeadPairList& bead_pairs() const { return pairs_; }

@@ -158,15 +158,29 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
   };
   if (!resume)
     ts_put("time_s,rotation_time_s,revolutions,kinetic_energy_j,bead_contacts,wall_contacts,unlike_contact_share,"
-           "max_overlap_ratio,beads,beads_lost,rebuilds\n");
+           "max_overlap_ratio,beads,beads_lost,rebuilds,contact_stability\n");
+  bool stability_warned = false;
+  const auto stability_text = [&](const ContactStability& st) {
+    std::ostringstream s;
+    s << "the stiffest contacts (bead " << st.bead_id << ") give a stability bound of " << st.bound
+      << " (dt * omega_max / 2; at most 1 is stable for every contact mode): a time step of at most "
+      << st.step_limit_s << " s, " << st.step_limit_s / sim.time_step().rayleigh_s
+      << " of Rayleigh, would be; above it the stiffest beads may jitter and spin (docs/performance.md, \"The 113k bed\")";
+    return s.str();
+  };
   const auto write_timeseries = [&]() {
     const WorldDiagnostics d = w.diagnostics();
+    if (d.stability.bound > 1 && !stability_warned) {
+      stability_warned = true;
+      log.line("warning: at t = " + std::to_string(w.time()) + " s " + stability_text(d.stability));
+    }
     char buf[512];
-    std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g,%lld,%lld,%.6g,%.6g,%zu,%lld,%lld\n", w.time(), sim.rotation_time_s(),
+    std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g,%lld,%lld,%.6g,%.6g,%zu,%lld,%lld,%.4g\n", w.time(), sim.rotation_time_s(),
                   sim.revolutions(), d.kinetic_energy_j, static_cast<long long>(d.bead_contacts),
                   static_cast<long long>(d.wall_contacts),
                   d.bead_contacts ? static_cast<double>(d.unlike_contacts) / d.bead_contacts : 0.0, d.max_overlap_ratio,
-                  w.beads().size(), static_cast<long long>(d.beads_lost), static_cast<long long>(d.rebuilds));
+                  w.beads().size(), static_cast<long long>(d.beads_lost), static_cast<long long>(d.rebuilds),
+                  d.stability.bound);
     ts_put(buf);
   };
   int snap_index = resume ? resume->run.snapshot_index : 0;
@@ -238,6 +252,7 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
     out.ok = false;
     out.message = p.message;
     log.line("error: " + p.message);
+    log.line("at the failing step " + stability_text(w.contact_stability()));
     const std::string failed = (dir / ("failed_step_" + std::to_string(p.step) + ".txt")).string();
     write_snapshot(sim.snapshot(false), failed);
     log.line("the state of the failing step is in " + failed + "; the last good snapshot is " +
