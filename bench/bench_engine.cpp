@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <time.h>
 
@@ -19,6 +20,23 @@
 #include <vector>
 
 using namespace tumble;
+
+namespace {
+// Resident set now and at its peak, MiB (Linux: /proc/self/statm, getrusage).
+double resident_mib() {
+  long pages = 0, resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+double peak_mib() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss / 1024.0;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Tumble engine benchmark"};
@@ -49,7 +67,9 @@ int main(int argc, char** argv) {
   if (rayleigh_fraction > 0) scene.time_step.rayleigh_fraction = rayleigh_fraction;
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scene, threads.back());
+  const double rss_built = resident_mib(), peak_built = peak_mib();
   const auto settled = sim.settle();
+  const double rss_settled = resident_mib(), peak_settled = peak_mib();
   if (settled.problem) {
     std::fprintf(stderr, "settling failed: %s\n", settled.problem.message.c_str());
     return 1;
@@ -120,5 +140,8 @@ int main(int argc, char** argv) {
   std::printf("# peak RSS %.1f MiB (%.0f bytes per bead, whole process); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions\n",
               ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / n, static_cast<long long>(diag.bead_contacts),
               static_cast<long long>(diag.wall_contacts), static_cast<long long>(diag.rebuilds), sim.revolutions());
+  std::printf("# resident MiB (peak so far): built %.1f (%.1f), settled %.1f (%.1f), end %.1f (%.1f); candidates %zu bead pairs (%.2f per bead), %zu bead-wall\n",
+              rss_built, peak_built, rss_settled, peak_settled, resident_mib(), peak_mib(), w.bead_pairs().size(),
+              w.bead_pairs().size() / n, w.wall_candidates().size());
   return 0;
 }
