@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <variant>
 
 namespace tumble {
@@ -27,6 +28,15 @@ struct ElasticPlasticSpringDashpot {
 
 using RollingResistanceLaw =
     std::variant<NoRollingResistance, ConstantDirectionalTorque, ElasticPlasticSpringDashpot>;
+
+// Whether a law keeps a rolling spring in the contact history (the engine stores one per
+// contact only then).
+template <class Law>
+inline constexpr bool keeps_rolling_spring = std::is_same_v<Law, ElasticPlasticSpringDashpot>;
+
+inline bool keeps_rolling_spring_of(const RollingResistanceLaw& law) {
+  return std::visit([](const auto& l) { return keeps_rolling_spring<std::decay_t<decltype(l)>>; }, law);
+}
 
 struct RollingTorque {
   Eigen::Vector3d on_1 = Eigen::Vector3d::Zero();  // N m, about the centre of body 1

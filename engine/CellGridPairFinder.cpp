@@ -79,7 +79,8 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
     }
   }
   // Join in bead order (each thread's buffer holds its beads' pairs in bead order).
-  std::vector<std::size_t> cursor(threads, 0);
+  std::vector<std::size_t>& cursor = cursor_;
+  cursor.assign(threads, 0);
   std::size_t total = 0;
   for (int i = 0; i < n; ++i) total += count_[i];
   pairs.reserve(total);

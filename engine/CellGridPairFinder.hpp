@@ -22,6 +22,8 @@ class CellGridPairFinder {
   std::vector<int> fill_;
   std::vector<int> owner_, count_;
   std::vector<std::vector<std::pair<int, int>>> thread_pairs_;
+  std::vector<std::size_t> cursor_;  // per thread, for the join
+  // Every buffer is reused: a call allocates only when the bed needs more than ever before.
 };
 
 }  // namespace tumble

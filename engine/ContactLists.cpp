@@ -6,118 +6,140 @@ namespace tumble {
 
 namespace {
 
-// Merge-walks two sorted key lists, moving per-key data from old to new where keys match.
-template <class Key, class MoveFn>
-void carry_over(const std::vector<Key>& old_keys, const std::vector<Key>& new_keys, MoveFn move) {
+// Merge-walks the carried (touching) entries and the new sorted key list; moves each carried
+// entry to the position of its key, when the key is still a candidate.
+template <class Carried, class Key, class MoveFn>
+void carry_over(const std::vector<Carried>& carried, const std::vector<Key>& keys, MoveFn move) {
   std::size_t a = 0;
-  for (std::size_t b = 0; b < new_keys.size(); ++b) {
-    while (a < old_keys.size() && old_keys[a] < new_keys[b]) ++a;
-    if (a < old_keys.size() && old_keys[a] == new_keys[b]) move(a, b);
+  for (std::size_t b = 0; b < keys.size() && a < carried.size(); ++b) {
+    while (a < carried.size() && carried[a].pair < keys[b]) ++a;
+    if (a < carried.size() && carried[a].pair == keys[b]) move(carried[a], b);
   }
+}
+
+// CSR offsets of a (first, second)-sorted pair list over its first members.
+template <class PairVector>
+void first_offsets(const PairVector& pair, std::size_t beads, std::vector<int>& start) {
+  start.assign(beads + 1, 0);
+  for (const auto& p : pair) ++start[p.first + 1];
+  for (std::size_t k = 0; k < beads; ++k) start[k + 1] += start[k];
 }
 
 }  // namespace
 
+void BeadPairList::collect_touching(std::vector<Touching>& out) const {
+  out.clear();
+  for (std::size_t k = 0; k < pair.size(); ++k)
+    if (touching[k]) out.push_back({pair[k], history(k)});
+}
+
+void BeadPairList::assign_touching(const std::vector<Touching>& contacts) {
+  const std::size_t m = contacts.size();
+  pair.resize(m);
+  tangential_spring.resize(m);
+  rolling_spring.resize(keeps_rolling_spring ? m : 0);
+  touching.assign(m, 1);
+  for (std::size_t k = 0; k < m; ++k) {
+    pair[k] = contacts[k].pair;
+    set_history(k, contacts[k].history);
+  }
+  force_on_i.assign(m, Eigen::Vector3d::Zero());
+  torque_on_j.assign(m, Eigen::Vector3d::Zero());
+}
+
 void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::size_t beads) {
-  std::vector<ContactHistory> h(new_pairs.size());
-  std::vector<std::uint8_t> t(new_pairs.size(), 0);
-  carry_over(pair, new_pairs, [&](std::size_t a, std::size_t b) {
-    h[b] = history[a];
-    t[b] = touching[a];
-  });
+  collect_touching(carried_);
   pair.swap(new_pairs);
-  history.swap(h);
-  touching.swap(t);
-  force_on_i.assign(pair.size(), Eigen::Vector3d::Zero());
-  torque_on_j.assign(pair.size(), Eigen::Vector3d::Zero());
-  first_start.assign(beads + 1, 0);
+  const std::size_t m = pair.size();
+  tangential_spring.assign(m, Eigen::Vector3d::Zero());
+  rolling_spring.assign(keeps_rolling_spring ? m : 0, Eigen::Vector3d::Zero());
+  touching.assign(m, 0);
+  carry_over(carried_, pair, [&](const Touching& c, std::size_t b) {
+    set_history(b, c.history);
+    touching[b] = 1;
+  });
+  force_on_i.assign(m, Eigen::Vector3d::Zero());
+  torque_on_j.assign(m, Eigen::Vector3d::Zero());
+  first_offsets(pair, beads, first_start);
   second_start.assign(beads + 1, 0);
-  for (const auto& [i, j] : pair) {
-    ++first_start[i + 1];
-    ++second_start[j + 1];
+  for (const auto& p : pair) ++second_start[p.second + 1];
+  for (std::size_t k = 0; k < beads; ++k) second_start[k + 1] += second_start[k];
+  second_entry.resize(m);
+  fill_.assign(second_start.begin(), second_start.end() - 1);
+  for (std::size_t k = 0; k < m; ++k) second_entry[fill_[pair[k].second]++] = static_cast<int>(k);
+}
+
+void WallCandidateList::collect_touching(std::vector<Touching>& out) const {
+  out.clear();
+  for (std::size_t k = 0; k < pair.size(); ++k)
+    if (touching[k]) out.push_back({pair[k], slots[k]});
+}
+
+void WallCandidateList::assign_touching(const std::vector<Touching>& contacts) {
+  const std::size_t m = contacts.size();
+  pair.resize(m);
+  slots.resize(m);
+  touching.assign(m, 1);
+  for (std::size_t k = 0; k < m; ++k) {
+    pair[k] = contacts[k].pair;
+    slots[k] = contacts[k].slots;
   }
-  for (std::size_t k = 0; k < beads; ++k) {
-    first_start[k + 1] += first_start[k];
-    second_start[k + 1] += second_start[k];
-  }
-  second_entry.resize(pair.size());
-  std::vector<int> fill(second_start.begin(), second_start.end() - 1);
-  for (std::size_t k = 0; k < pair.size(); ++k) second_entry[fill[pair[k].second]++] = static_cast<int>(k);
+  triangle_start.assign(m + 1, 0);
+  triangles.clear();
 }
 
 void WallCandidateList::rebuild(WallCandidates& found, std::size_t beads) {
-  std::vector<std::pair<int, int>>& new_pairs = found.pair;
-  std::vector<std::array<WallContactSlot, kSlots>> s(new_pairs.size());
-  std::vector<std::uint8_t> t(new_pairs.size(), 0);
-  carry_over(pair, new_pairs, [&](std::size_t a, std::size_t b) {
-    s[b] = slots[a];
-    t[b] = touching[a];
-  });
-  pair.swap(new_pairs);
+  collect_touching(carried_);
+  pair.swap(found.pair);
   triangle_start.swap(found.triangle_start);
   triangles.swap(found.triangles);
-  slots.swap(s);
-  touching.swap(t);
-  bead_start.assign(beads + 1, 0);
-  for (const auto& [bead, body] : pair) ++bead_start[bead + 1];
-  for (std::size_t k = 0; k < beads; ++k) bead_start[k + 1] += bead_start[k];
+  const std::size_t m = pair.size();
+  slots.assign(m, {});
+  touching.assign(m, 0);
+  carry_over(carried_, pair, [&](const Touching& c, std::size_t b) {
+    slots[b] = c.slots;
+    touching[b] = 1;
+  });
+  first_offsets(pair, beads, bead_start);
 }
 
 void remap_beads(BeadPairList& list, const std::vector<int>& map) {
   // Map, drop removed beads, keep i < j (a pair whose beads swap roles gets its history
   // negated: the spring is body 1's displacement relative to body 2, and the rolling spring
-  // body 1's torque), then sort again by (i, j).
-  struct Entry {
-    std::pair<int, int> pair;
-    ContactHistory history;
-    std::uint8_t touching;
-  };
-  std::vector<Entry> kept;
-  kept.reserve(list.pair.size());
-  bool sorted = true;
-  for (std::size_t a = 0; a < list.pair.size(); ++a) {
-    int i = map[list.pair[a].first], j = map[list.pair[a].second];
+  // body 1's torque), then sort again by (i, j). Only touching pairs hold a history; the
+  // others come back at the rebuild that must follow.
+  std::vector<BeadPairList::Touching> kept;
+  list.collect_touching(kept);
+  std::size_t out = 0;
+  for (auto& c : kept) {
+    int i = map[c.pair.first], j = map[c.pair.second];
     if (i < 0 || j < 0) continue;
-    ContactHistory h = list.history[a];
     if (i > j) {
       std::swap(i, j);
-      h.tangential_spring = -h.tangential_spring;
-      h.rolling_spring = -h.rolling_spring;
+      c.history.tangential_spring = -c.history.tangential_spring;
+      c.history.rolling_spring = -c.history.rolling_spring;
     }
-    if (!kept.empty() && !(kept.back().pair < std::make_pair(i, j))) sorted = false;
-    kept.push_back({{i, j}, h, list.touching[a]});
+    c.pair = {i, j};
+    kept[out++] = c;
   }
-  if (!sorted) std::sort(kept.begin(), kept.end(), [](const Entry& p, const Entry& q) { return p.pair < q.pair; });
-  list.pair.resize(kept.size());
-  list.history.resize(kept.size());
-  list.touching.resize(kept.size());
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    list.pair[k] = kept[k].pair;
-    list.history[k] = kept[k].history;
-    list.touching[k] = kept[k].touching;
-  }
+  kept.resize(out);
+  std::sort(kept.begin(), kept.end(), [](const auto& p, const auto& q) { return p.pair < q.pair; });
+  list.assign_touching(kept);
 }
 
 void remap_beads(WallCandidateList& list, const std::vector<int>& map) {
-  std::vector<std::size_t> kept;
-  kept.reserve(list.pair.size());
-  for (std::size_t a = 0; a < list.pair.size(); ++a)
-    if (map[list.pair[a].first] >= 0) kept.push_back(a);
-  const auto key = [&](std::size_t a) { return std::make_pair(map[list.pair[a].first], list.pair[a].second); };
-  std::stable_sort(kept.begin(), kept.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
-  std::vector<std::pair<int, int>> pair(kept.size());
-  std::vector<std::array<WallContactSlot, WallCandidateList::kSlots>> slots(kept.size());
-  std::vector<std::uint8_t> touching(kept.size());
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    pair[k] = key(kept[k]);
-    slots[k] = list.slots[kept[k]];
-    touching[k] = list.touching[kept[k]];
+  std::vector<WallCandidateList::Touching> kept;
+  list.collect_touching(kept);
+  std::size_t out = 0;
+  for (auto& c : kept) {
+    const int i = map[c.pair.first];
+    if (i < 0) continue;
+    c.pair.first = i;
+    kept[out++] = c;
   }
-  list.pair.swap(pair);
-  list.slots.swap(slots);
-  list.touching.swap(touching);
-  list.triangle_start.assign(list.pair.size() + 1, 0);  // stale until the rebuild that must follow
-  list.triangles.clear();
+  kept.resize(out);
+  std::sort(kept.begin(), kept.end(), [](const auto& p, const auto& q) { return p.pair < q.pair; });
+  list.assign_touching(kept);
 }
 
 }  // namespace tumble

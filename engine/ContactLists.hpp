@@ -20,10 +20,18 @@ struct PairConstants {
 };
 
 // Bead-bead Verlet list, sorted by (i, j), i < j.
+//
+// History is stored per candidate as struct of arrays: the tangential spring always, the
+// rolling spring only when the rolling law keeps one (keeps_rolling_spring; EPSD), so that
+// laws without it cost no memory. A candidate that is not touching holds a zero history, so a
+// rebuild carries only the touching ones over, through a reused buffer: a rebuild allocates
+// nothing once the lists have reached their size.
 struct BeadPairList {
   std::vector<std::pair<int, int>> pair;
   std::vector<PairConstants> constants;
-  std::vector<ContactHistory> history;
+  std::vector<Eigen::Vector3d> tangential_spring;  // xi, m
+  std::vector<Eigen::Vector3d> rolling_spring;     // N m; empty unless keeps_rolling_spring
+  bool keeps_rolling_spring = false;
   std::vector<std::uint8_t> touching;  // in contact at the last force evaluation
   // Per-step results of the force stage for the second bead, read by the accumulation stage.
   std::vector<Eigen::Vector3d> force_on_i;  // N (j gets the opposite)
@@ -35,8 +43,32 @@ struct BeadPairList {
   std::vector<int> second_entry;
 
   std::size_t size() const { return pair.size(); }
-  // Replaces the list by new_pairs (sorted), keeping the history of pairs in both.
+  ContactHistory history(std::size_t k) const {
+    ContactHistory h;
+    h.tangential_spring = tangential_spring[k];
+    if (keeps_rolling_spring) h.rolling_spring = rolling_spring[k];
+    return h;
+  }
+  void set_history(std::size_t k, const ContactHistory& h) {
+    tangential_spring[k] = h.tangential_spring;
+    if (keeps_rolling_spring) rolling_spring[k] = h.rolling_spring;
+  }
+  // Replaces the list by new_pairs (sorted), keeping the history of touching pairs in both.
+  // new_pairs receives the old pair list (a buffer for the next rebuild).
   void rebuild(std::vector<std::pair<int, int>>& new_pairs, std::size_t beads);
+  // Replaces the list by touching contacts only (sorted, with their history); the CSR offsets
+  // are stale until the next rebuild. Used by bead remapping and checkpoint import.
+  struct Touching {
+    std::pair<int, int> pair;
+    ContactHistory history;
+  };
+  void assign_touching(const std::vector<Touching>& contacts);
+  // The touching contacts, in list order, into out (cleared first).
+  void collect_touching(std::vector<Touching>& out) const;
+
+ private:
+  std::vector<Touching> carried_;  // touching contacts during a rebuild (reused)
+  std::vector<int> fill_;          // CSR fill cursors (reused)
 };
 
 // One remembered contact of a bead with a wall body.
@@ -57,8 +89,21 @@ struct WallCandidateList {
   std::vector<int> bead_start;            // CSR over beads, size beads + 1
 
   std::size_t size() const { return pair.size(); }
-  // Replaces the list by the finder's candidates, keeping the slots of candidates in both.
+  // Replaces the list by the finder's candidates, keeping the slots of touching candidates in
+  // both (the others hold no active slot). found receives the old lists (buffers, reused).
   void rebuild(WallCandidates& found, std::size_t beads);
+
+  struct Touching {
+    std::pair<int, int> pair;  // (bead, body)
+    std::array<WallContactSlot, kSlots> slots;
+  };
+  // Replaces the list by touching candidates only (sorted by (bead, body)); the triangles and
+  // the CSR offsets are stale until the next rebuild.
+  void assign_touching(const std::vector<Touching>& contacts);
+  void collect_touching(std::vector<Touching>& out) const;
+
+ private:
+  std::vector<Touching> carried_;  // reused by rebuild
 };
 
 // Applies an old -> new bead index map (-1 = removed; any permutation of the rest) to a

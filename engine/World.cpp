@@ -43,6 +43,7 @@ World::World(const WorldSettings& settings, std::vector<Material> materials, Pai
       }
       c = with_stiffness_ratios(c);
     }
+  pairs_.keeps_rolling_spring = keeps_rolling_spring_of(settings_.model.rolling);
   if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
 }
 
@@ -68,6 +69,11 @@ void World::add_bead(const BeadSpec& bead) {
     throw std::invalid_argument("bead " + std::to_string(bead.id) + ": radius and density must be > 0");
   beads_.add(bead);
   rebuild_needed_ = true;
+}
+
+void World::set_time_step(double dt_s) {
+  if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::invalid_argument("time step must be finite and > 0");
+  settings_.time_step_s = dt_s;
 }
 
 void World::set_drum_motion(const DrumMotion& motion) {
@@ -248,7 +254,8 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
         count += touch;
         if (!touch && pairs_.touching[k]) {  // the contact broke: its history and forces go
           pairs_.touching[k] = 0;
-          pairs_.history[k] = ContactHistory{};
+          pairs_.tangential_spring[k].setZero();
+          if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k].setZero();
           pairs_.force_on_i[k].setZero();  // so accumulate_forces may sum every entry
           pairs_.torque_on_j[k].setZero();
         }
@@ -271,8 +278,13 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
         const PairConstants& pc = pairs_.constants[k];
         c.radius_star = pc.radius_star;
         c.mass_star = pc.mass_star;
+        ContactHistory history;
+        history.tangential_spring = pairs_.tangential_spring[k];
+        if constexpr (keeps_rolling_spring<Rolling>) history.rolling_spring = pairs_.rolling_spring[k];
         const ContactForces f = evaluate_contact_laws(rolling, cohesion, clamp, c, g, m,
-                                                      {b.inv_inertia[i], b.inv_inertia[j]}, dt, pairs_.history[k]);
+                                                      {b.inv_inertia[i], b.inv_inertia[j]}, dt, history);
+        pairs_.tangential_spring[k] = history.tangential_spring;
+        if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k] = history.rolling_spring;
         pairs_.touching[k] = 1;
         pairs_.force_on_i[k] = f.force_on_1;
         pairs_.torque_on_j[k] = f.torque_on_2;

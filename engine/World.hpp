@@ -104,6 +104,9 @@ class World {
   const std::vector<std::int64_t>& lost_bead_ids() const { return lost_ids_; }
   // Gravity may change between steps (a settling ramp); m/s^2.
   void set_gravity(const Eigen::Vector3d& g) { settings_.gravity_m_s2 = g; }
+  // The time step may change between steps (Simulation cuts it to keep contact_stability
+  // below a limit); s, > 0. Each step stays a velocity-Verlet step of its own length.
+  void set_time_step(double dt_s);
 
   // Reorders the beads in memory (bead order[k] becomes bead k; ids stay) and remaps every
   // contact and its history. The engine does this itself by grid cell (settings); public for

@@ -17,6 +17,7 @@ namespace tumble {
 struct WorldState {
   double time_s = 0;
   std::int64_t step = 0;
+  double time_step_s = 0;  // s, the step in use (it may have been cut); 0: keep the World's
   DrumMotion motion;
   BeadState beads;
   // Touching bead pairs (bead indices, sorted) and their history.

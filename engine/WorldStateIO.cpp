@@ -9,12 +9,13 @@ WorldState World::export_state() const {
   WorldState s;
   s.time_s = time_;
   s.step = step_;
+  s.time_step_s = settings_.time_step_s;
   s.motion = motion_;
   s.beads = beads_;
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     if (pairs_.touching[k]) {
       s.pairs.push_back(pairs_.pair[k]);
-      s.pair_history.push_back(pairs_.history[k]);
+      s.pair_history.push_back(pairs_.history(k));
     }
   for (std::size_t k = 0; k < walls_.size(); ++k)
     if (walls_.touching[k]) {
@@ -44,6 +45,12 @@ void World::import_state(const WorldState& s) {
       throw std::invalid_argument("checkpoint: bead material index out of range");
   if (s.pairs.size() != s.pair_history.size() || s.walls.size() != s.wall_slots.size())
     throw std::invalid_argument("checkpoint: contact tables of unequal length");
+  for (std::size_t k = 1; k < s.pairs.size(); ++k)
+    if (!(s.pairs[k - 1] < s.pairs[k])) throw std::invalid_argument("checkpoint: contact pairs are not sorted and unique");
+  for (std::size_t k = 1; k < s.walls.size(); ++k)
+    if (!(s.walls[k - 1] < s.walls[k]))
+      throw std::invalid_argument("checkpoint: wall contacts are not sorted and unique");
+  if (s.time_step_s != 0) set_time_step(s.time_step_s);
   time_ = s.time_s;
   step_ = s.step;
   beads_ = s.beads;
@@ -51,24 +58,14 @@ void World::import_state(const WorldState& s) {
   last_max_overlap_ = s.last_max_overlap;
   rebuilds_ = s.rebuilds;
   set_drum_motion(s.motion);
-  // Seed the lists with the touching contacts, then let detect() add the other candidates
-  // (their history carries over by key).
-  pairs_ = BeadPairList{};
-  walls_ = WallCandidateList{};
-  std::vector<std::pair<int, int>> p = s.pairs;
-  WallCandidates w;
-  w.pair = s.walls;
-  w.triangle_start.assign(s.walls.size() + 1, 0);  // no triangles: detect() below rebuilds them
-  pairs_.rebuild(p, n);
-  walls_.rebuild(w, n);
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    pairs_.history[k] = s.pair_history[k];
-    pairs_.touching[k] = 1;
-  }
-  for (std::size_t k = 0; k < walls_.size(); ++k) {
-    walls_.slots[k] = s.wall_slots[k];
-    walls_.touching[k] = 1;
-  }
+  // Seed the lists with the touching contacts, then let the rebuild below add the other
+  // candidates (the history of touching contacts carries over by key).
+  std::vector<BeadPairList::Touching> touching(s.pairs.size());
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) touching[k] = {s.pairs[k], s.pair_history[k]};
+  pairs_.assign_touching(touching);
+  std::vector<WallCandidateList::Touching> wall_touching(s.walls.size());
+  for (std::size_t k = 0; k < s.walls.size(); ++k) wall_touching[k] = {s.walls[k], s.wall_slots[k]};
+  walls_.assign_touching(wall_touching);
   finder_->reset_beads();
   if (s.x_at_build.size() == n) {
     // Build the lists exactly as the uninterrupted run last built them: from the positions

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -107,6 +108,7 @@ void put_payload(Writer& w, const Checkpoint& c) {
   const WorldState& s = c.world;
   w.put(s.time_s);
   w.put(s.step);
+  w.put(s.time_step_s);
   w.put(s.motion.speed_rpm);
   w.put(s.motion.start_time_s);
   w.put(s.motion.ramp_time_s);
@@ -164,6 +166,8 @@ Checkpoint get_payload(Reader& r) {
   WorldState& s = c.world;
   s.time_s = r.get<double>("the time");
   s.step = r.get<std::int64_t>("the step");
+  s.time_step_s = r.get<double>("the time step");
+  if (!(s.time_step_s > 0) || !std::isfinite(s.time_step_s)) r.fail("time step " + std::to_string(s.time_step_s) + " s (must be > 0)");
   s.motion.speed_rpm = r.get<double>("the drum motion");
   s.motion.start_time_s = r.get<double>("the drum motion");
   s.motion.ramp_time_s = r.get<double>("the drum motion");

@@ -19,7 +19,8 @@
 
 namespace tumble {
 
-constexpr std::uint32_t kCheckpointFormat = 2;  // 2: positions and angle of the last list build
+constexpr std::uint32_t kCheckpointFormat = 3;  // 2: positions and angle of the last list build;
+                                                // 3: the time step in use
 
 // The run folder's counters at the checkpoint (scenes/RunFolder.cpp).
 struct RunCounters {

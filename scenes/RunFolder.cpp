@@ -158,29 +158,31 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
   };
   if (!resume)
     ts_put("time_s,rotation_time_s,revolutions,kinetic_energy_j,bead_contacts,wall_contacts,unlike_contact_share,"
-           "max_overlap_ratio,beads,beads_lost,rebuilds,contact_stability\n");
+           "max_overlap_ratio,beads,beads_lost,rebuilds,contact_stability,time_step_s\n");
   bool stability_warned = false;
   const auto stability_text = [&](const ContactStability& st) {
     std::ostringstream s;
     s << "the stiffest contacts (bead " << st.bead_id << ") give a stability bound of " << st.bound
       << " (dt * omega_max / 2; at most 1 is stable for every contact mode): a time step of at most "
       << st.step_limit_s << " s, " << st.step_limit_s / sim.time_step().rayleigh_s
-      << " of Rayleigh, would be; above it the stiffest beads may jitter and spin (docs/performance.md, \"The 113k bed\")";
+      << " of Rayleigh, would be; above it the stiffest beads may jitter and spin (docs/performance.md, \"The 113k bed\")"
+      << (scene.time_step.stability_limit ? "" : "; time_step.stability_limit (1 for certain stability) cuts the step when this happens");
     return s.str();
   };
   const auto write_timeseries = [&]() {
     const WorldDiagnostics d = w.diagnostics();
-    if (d.stability.bound > 1 && !stability_warned) {
+    const std::optional<double>& limit = scene.time_step.stability_limit;
+    if (!limit && d.stability.bound > 1 && !stability_warned) {  // with a limit, its cuts are logged instead
       stability_warned = true;
       log.line("warning: at t = " + std::to_string(w.time()) + " s " + stability_text(d.stability));
     }
     char buf[512];
-    std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g,%lld,%lld,%.6g,%.6g,%zu,%lld,%lld,%.4g\n", w.time(), sim.rotation_time_s(),
+    std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g,%lld,%lld,%.6g,%.6g,%zu,%lld,%lld,%.4g,%.9g\n", w.time(), sim.rotation_time_s(),
                   sim.revolutions(), d.kinetic_energy_j, static_cast<long long>(d.bead_contacts),
                   static_cast<long long>(d.wall_contacts),
                   d.bead_contacts ? static_cast<double>(d.unlike_contacts) / d.bead_contacts : 0.0, d.max_overlap_ratio,
                   w.beads().size(), static_cast<long long>(d.beads_lost), static_cast<long long>(d.rebuilds),
-                  d.stability.bound);
+                  d.stability.bound, w.settings().time_step_s);
     ts_put(buf);
   };
   int snap_index = resume ? resume->run.snapshot_index : 0;
@@ -216,7 +218,20 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
   };
   const double ts_every = scene.output.timeseries_interval_s;
   const double snap_every = scene.output.snapshot_interval_s;
-  const double dt = w.settings().time_step_s;
+  double dt = w.settings().time_step_s;  // cut by the stability limit, if the scene sets one
+  std::size_t cuts_logged = 0;
+  const auto log_cuts = [&]() {
+    const auto& cuts = sim.time_step().cuts;
+    for (; cuts_logged < cuts.size(); ++cuts_logged) {
+      const TimeStepCut& c = cuts[cuts_logged];
+      std::ostringstream s;
+      s << "time step cut at t = " << c.time_s << " s from " << c.from_s << " to " << c.to_s << " s ("
+        << c.to_s / sim.time_step().rayleigh_s << " of Rayleigh): the stability bound was " << c.bound
+        << " (bead " << c.bead_id << "), above time_step.stability_limit " << *scene.time_step.stability_limit;
+      log.line(s.str());
+    }
+    dt = w.settings().time_step_s;
+  };
   const double until = options.until_s;
   const auto run_end = [&]() {
     const double e = sim.end_time_s();
@@ -269,6 +284,7 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
   while (true) {
     if (!sim.rotating()) {
       const Simulation::SettleStep r = sim.settle_step();
+      log_cuts();
       if (r.stepped) {
         if (w.time() >= next_ts) { write_timeseries(); next_ts += ts_every; }
         report(true);
@@ -285,7 +301,8 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
       }
     } else {
       if (!(w.time() + 0.5 * dt < end_time)) break;
-      const StepProblem p = w.step();
+      const StepProblem p = sim.rotate_step();
+      log_cuts();
       if (p) { fail(p); break; }
       if (w.time() + 0.5 * dt >= next_ts) { write_timeseries(); next_ts += ts_every; }
       if (w.time() + 0.5 * dt >= next_snap) { write_snap(); next_snap += snap_every; }

@@ -432,10 +432,11 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
   }
   if (top.has("time_step")) {
     const Section t = top.sub("time_step");
-    t.allow_only({"rayleigh_fraction", "fixed_s", "force"});
+    t.allow_only({"rayleigh_fraction", "fixed_s", "force", "stability_limit"});
     if (t.has("fixed_s")) scene.time_step.fixed_s = t.number("fixed_s", 0, 1, true, false, "s");
     scene.time_step.rayleigh_fraction = t.number_or("rayleigh_fraction", 0.4, 0, 1, true, false);
     scene.time_step.force = t.boolean("force", false);
+    if (t.has("stability_limit")) scene.time_step.stability_limit = t.number("stability_limit", 0, 2, true, false);
   }
   {
     const Section d = top.sub("duration");

@@ -76,6 +76,10 @@ struct TimeStepSettings {
   double rayleigh_fraction = 0.4;       // 1
   std::optional<double> fixed_s;        // s: a fixed step instead
   bool force = false;                   // accept a fixed step above the Rayleigh bound
+  // 1: cut the step whenever the contact stability bound (dt omega_max / 2 over the present
+  // contacts, engine/ContactStability.hpp) exceeds this, checked every 0.01 s of simulated
+  // time while settling and rotating; the step is never raised again. None: the step is fixed.
+  std::optional<double> stability_limit;
 };
 
 struct DurationSettings {

@@ -2,6 +2,7 @@
 
 #include "contact/EffectiveProperties.hpp"
 #include "contact/TimeStep.hpp"
+#include "engine/LargeBlockPolicy.hpp"
 #include "scenes/BeadInsertion.hpp"
 #include "scenes/DrumMeshGenerator.hpp"
 #include "scenes/InputError.hpp"
@@ -99,6 +100,7 @@ DrumBodies drum_bodies(Scene& scene) {
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
+  use_fixed_mmap_threshold();  // large blocks go back to the system when freed (engine/LargeBlockPolicy.hpp)
   DrumBodies d = drum_bodies(scene_);
   dt_ = choose_time_step(scene_);
   counts_ = bead_counts(scene_);
@@ -139,6 +141,7 @@ Simulation::SettleStep Simulation::settle_step() {
       world_->set_gravity(full_gravity_ * std::min(1.0, (world_->time() + dt_.time_step_s) / s.gravity_ramp_s));
     r.result.problem = world_->step();
     if (r.result.problem) return r;
+    apply_stability_limit();
     if (world_->step_count() % check_every == 0 && world_->time() >= s.min_time_s) {
       r.result.kinetic_energy_per_bead_j = world_->diagnostics().kinetic_energy_j / n;
       r.result.converged = r.result.kinetic_energy_per_bead_j < s.kinetic_energy_per_bead_j;
@@ -153,8 +156,32 @@ Simulation::SettleStep Simulation::settle_step() {
   return r;
 }
 
+StepProblem Simulation::rotate_step() {
+  const StepProblem p = world_->step();
+  if (!p) apply_stability_limit();
+  return p;
+}
+
+bool Simulation::apply_stability_limit() {
+  if (!scene_.time_step.stability_limit) return false;
+  // Every 0.01 s of simulated time, by the step counter (a resumed run checks at the same steps).
+  const double dt = world_->settings().time_step_s;
+  const auto every = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(0.01 / dt)));
+  if (world_->step_count() % every != 0) return false;
+  const double limit = *scene_.time_step.stability_limit;
+  const ContactStability st = world_->contact_stability();
+  if (!(st.bound > limit)) return false;
+  // 0.9: margin, so that contacts stiffening a little further do not cut it again at once.
+  const double to = dt * 0.9 * limit / st.bound;
+  world_->set_time_step(to);
+  dt_.time_step_s = to;
+  dt_.cuts.push_back({world_->time(), dt, to, st.bound, st.bead_id});
+  return true;
+}
+
 void Simulation::restore(const WorldState& state, bool rotation_started, double rotation_start_s) {
   world_->import_state(state);
+  dt_.time_step_s = world_->settings().time_step_s;
   rotation_started_ = rotation_started;
   rotation_start_s_ = rotation_start_s;
 }

@@ -13,11 +13,21 @@
 
 namespace tumble {
 
+// A cut of the time step by the stability limit (time_step.stability_limit).
+struct TimeStepCut {
+  double time_s = 0;        // s, simulated time of the cut
+  double from_s = 0;        // s, the step before
+  double to_s = 0;          // s, the step after
+  double bound = 0;         // 1, contact_stability().bound that triggered it (at the old step)
+  std::int64_t bead_id = -1;  // the bead with the stiffest contacts
+};
+
 struct TimeStepChoice {
-  double time_step_s = 0;      // s, used
+  double time_step_s = 0;      // s, used now (cuts included)
   double rayleigh_s = 0;       // s, Rayleigh time step of the smallest bead
   double hertz_time_s = 0;     // s, Hertz contact time at the largest expected impact speed
   std::vector<std::string> warnings;
+  std::vector<TimeStepCut> cuts;  // in this process (a resumed run starts with the checkpoint's step)
 };
 
 // Throws InputError when a fixed step exceeds the Rayleigh bound and force is not set.
@@ -54,6 +64,12 @@ class Simulation {
   };
   SettleStep settle_step();
   void start_rotation();  // at the current time (settle() calls it)
+  // One step of the rotating drum (after settling), with the step's stability check.
+  StepProblem rotate_step();
+  // The stability limit (time_step.stability_limit): every 0.01 s of simulated time, cuts the
+  // step to 0.9 limit / bound of itself when the bound is above the limit. Returns whether
+  // it cut. settle_step() and rotate_step() call it; without a limit it does nothing.
+  bool apply_stability_limit();
 
   bool rotating() const { return rotation_started_; }
   double rotation_start_s() const { return rotation_start_s_; }

@@ -233,6 +233,8 @@ std::vector<Case> cases() {
   // Physics set-up checks.
   c.push_back(scene_edit("time_step_above_bound", "fixed time step above the Rayleigh bound", "duration: {revolutions: 1}\n",
                          "duration: {revolutions: 1}\ntime_step: {fixed_s: 1.0e-3}\n", {"time_step.fixed_s", "Rayleigh bound"}));
+  c.push_back(scene_edit("stability_limit_above_2", "time_step.stability_limit beyond its range", "duration: {revolutions: 1}\n",
+                         "duration: {revolutions: 1}\ntime_step: {stability_limit: 3}\n", {"time_step.stability_limit", "(0, 2]"}));
   c.push_back(scene_case("drum_too_small", "drum too small for the beads (10 mm drum, 400 beads of 2 and 3 mm)", [] {
                            return edit(edit(kScene, "diameter_mm: 40, depth_mm: 10", "diameter_mm: 10, depth_mm: 10"),
                                        "fill: {ratio: 0.1}", "fill: {counts: {small: 200, large: 200}}");
