@@ -65,7 +65,7 @@ TUMBLE_INLINE ContactForces evaluate_contact_laws(const Rolling& rolling, const 
       mindlin_tangential(c, mindlin_spring(c, hertz.stiffness, damping_n), f_n, n, v_t, dt, history.tangential_spring);
   history.tangential_spring = t.spring;
   // Rolling slot.
-  const RollingInput rin{c, g, m, f_n, hertz.stiffness, inertia.inv_inertia_1,
+  const RollingInput rin{c, g, m, f_n, hertz.force, hertz.stiffness, inertia.inv_inertia_1,
                          inertia.inv_inertia_2, dt, history.rolling_spring};
   const RollingTorque r = rolling_torque(rolling, rin);
   history.rolling_spring = r.spring;

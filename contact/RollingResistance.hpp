@@ -15,8 +15,17 @@ struct NoRollingResistance {};
 // EDEM's default ('type A'): tau_i = -mu_r F_n R_i w_rel/|w_rel|, R_i the arm of body i.
 // clamp: the torque is scaled down so that it cannot reverse the relative spin within one
 // step (the law's jitter near w = 0).
+// The two options give LIGGGHTS's variant (rolling_model_cdt.h): the lever R* for both bodies
+// (half the arm for two equal beads; R_i against a wall) and the elastic normal force only;
+// LIGGGHTS has no clamp. Used to compare the codes (bench/peers/README.md, difference 4).
+enum class CdtLever {
+  ContactArm,      // R_i, the distance from body i's centre to the contact point (EDEM, CONTACT.md)
+  EffectiveRadius  // R* = R_1 R_2 / (R_1 + R_2) for both bodies (LIGGGHTS)
+};
 struct ConstantDirectionalTorque {
   bool clamp = true;
+  CdtLever lever = CdtLever::ContactArm;
+  bool elastic_normal_force = false;  // F_n without its damping part (LIGGGHTS) instead of the total
 };
 
 // Elastic-plastic spring-dashpot ('type C', Ai et al. 2011, Powder Technol. 206:269):
@@ -49,6 +58,7 @@ struct RollingInput {
   const ContactGeometry& g;
   const RelativeMotion& m;
   double normal_force;     // N, total; negative counts as zero
+  double elastic_normal_force;  // N, the Hertz part alone
   double normal_stiffness; // S_n, N/m
   double inv_inertia_1;    // 1/I1, 1/(kg m^2); 0 for a locked or kinematic body
   double inv_inertia_2;
@@ -61,11 +71,13 @@ TUMBLE_INLINE RollingTorque rolling_torque(const NoRollingResistance&, const Rol
 TUMBLE_INLINE RollingTorque rolling_torque(const ConstantDirectionalTorque& law, const RollingInput& in) {
   RollingTorque out;
   const double w = in.m.spin.norm();
-  const double fn = std::max(in.normal_force, 0.0);
+  const double fn = std::max(law.elastic_normal_force ? in.elastic_normal_force : in.normal_force, 0.0);
   if (w == 0 || fn == 0) return out;
   const Eigen::Vector3d dir = in.m.spin * (1.0 / w);
-  double m1 = in.c.rolling_friction * fn * in.g.arm1;
-  double m2 = in.c.rolling_friction * fn * in.g.arm2;
+  const bool arms = law.lever == CdtLever::ContactArm;
+  // A wall (arm2 = 0) gets no torque; with the R* lever its reaction is not applied either.
+  double m1 = in.c.rolling_friction * fn * (arms ? in.g.arm1 : in.c.radius_star);
+  double m2 = in.c.rolling_friction * fn * (arms ? in.g.arm2 : (in.g.arm2 > 0 ? in.c.radius_star : 0.0));
   if (law.clamp) {
     const double dw = in.dt * (m1 * in.inv_inertia_1 + m2 * in.inv_inertia_2);
     if (dw > w) {

@@ -65,9 +65,11 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
             const int xx = cx + dx;
             if (xx < 0 || xx >= dim[0]) continue;
             const int c = (z * dim[1] + y) * dim[0] + xx;
-            for (int e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
+            // A cell's beads are in increasing order: walk down from the largest and stop at
+            // the first j <= i, so the pairs (j, i) found from bead j are not tested again.
+            for (int e = cell_start_[c + 1] - 1; e >= cell_start_[c]; --e) {
               const int j = cell_beads_[e];
-              if (j <= i) continue;
+              if (j <= i) break;
               const double reach = radius[i] + radius[j] + skin;
               if ((x[i] - x[j]).squaredNorm() < reach * reach) mine.emplace_back(i, j);
             }

@@ -43,8 +43,9 @@ void BeadPairList::assign_touching(const std::vector<Touching>& contacts) {
     pair[k] = contacts[k].pair;
     set_history(k, contacts[k].history);
   }
-  force_on_i.assign(m, Eigen::Vector3d::Zero());
-  torque_on_j.assign(m, Eigen::Vector3d::Zero());
+  second_side.assign(m, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  second_slot.resize(m);
+  for (std::size_t k = 0; k < m; ++k) second_slot[k] = static_cast<int>(k);  // stale until the next rebuild
 }
 
 void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::size_t beads) {
@@ -58,15 +59,14 @@ void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::siz
     set_history(b, c.history);
     touching[b] = 1;
   });
-  force_on_i.assign(m, Eigen::Vector3d::Zero());
-  torque_on_j.assign(m, Eigen::Vector3d::Zero());
+  second_side.assign(m, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
   first_offsets(pair, beads, first_start);
   second_start.assign(beads + 1, 0);
   for (const auto& p : pair) ++second_start[p.second + 1];
   for (std::size_t k = 0; k < beads; ++k) second_start[k + 1] += second_start[k];
-  second_entry.resize(m);
+  second_slot.resize(m);
   fill_.assign(second_start.begin(), second_start.end() - 1);
-  for (std::size_t k = 0; k < m; ++k) second_entry[fill_[pair[k].second]++] = static_cast<int>(k);
+  for (std::size_t k = 0; k < m; ++k) second_slot[k] = fill_[pair[k].second]++;
 }
 
 void WallCandidateList::collect_touching(std::vector<Touching>& out) const {

@@ -33,14 +33,19 @@ struct BeadPairList {
   std::vector<Eigen::Vector3d> rolling_spring;     // N m; empty unless keeps_rolling_spring
   bool keeps_rolling_spring = false;
   std::vector<std::uint8_t> touching;  // in contact at the last force evaluation
-  // Per-step results of the force stage for the second bead, read by the accumulation stage.
-  std::vector<Eigen::Vector3d> force_on_i;  // N (j gets the opposite)
-  std::vector<Eigen::Vector3d> torque_on_j;
-  // Pairs where a bead is the first (contiguous: the list is sorted) and where it is the
-  // second (CSR of pair indices, increasing): deterministic sums.
+  // Pairs where a bead is the first: contiguous, the list is sorted.
   std::vector<int> first_start;   // size beads + 1
+  // The force stage's results for the second bead of each pair, stored in the order of the
+  // second beads (CSR second_start; within a bead by increasing pair index), so that the
+  // accumulation stage reads them contiguously and sums them in a fixed order; the force
+  // stage writes pair k's at second_slot[k]. A pair not touching holds zeros.
+  struct SecondSide {
+    Eigen::Vector3d force_on_i;   // N (j gets the opposite)
+    Eigen::Vector3d torque_on_j;  // N m
+  };
   std::vector<int> second_start;  // size beads + 1
-  std::vector<int> second_entry;
+  std::vector<SecondSide> second_side;
+  std::vector<int> second_slot;   // per pair
 
   std::size_t size() const { return pair.size(); }
   ContactHistory history(std::size_t k) const {

@@ -256,8 +256,9 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
           pairs_.touching[k] = 0;
           pairs_.tangential_spring[k].setZero();
           if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k].setZero();
-          pairs_.force_on_i[k].setZero();  // so accumulate_forces may sum every entry
-          pairs_.torque_on_j[k].setZero();
+          auto& second = pairs_.second_side[pairs_.second_slot[k]];  // zeros: accumulate_forces sums every entry
+          second.force_on_i.setZero();
+          second.torque_on_j.setZero();
         }
       }
       for (int q = 0; q < count; ++q) {
@@ -286,8 +287,9 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
         pairs_.tangential_spring[k] = history.tangential_spring;
         if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k] = history.rolling_spring;
         pairs_.touching[k] = 1;
-        pairs_.force_on_i[k] = f.force_on_1;
-        pairs_.torque_on_j[k] = f.torque_on_2;
+        auto& second = pairs_.second_side[pairs_.second_slot[k]];
+        second.force_on_i = f.force_on_1;
+        second.torque_on_j = f.torque_on_2;
         f_i += f.force_on_1;
         t_i += f.torque_on_1;
         // Overlap over the smaller diameter; the division only when the maximum grows.
@@ -360,9 +362,9 @@ void World::accumulate_forces() {
   for (std::size_t j = 0; j < n; ++j) {
     Eigen::Vector3d f = b.force[j], t = b.torque[j];
     for (int e = pairs_.second_start[j]; e < pairs_.second_start[j + 1]; ++e) {
-      const int k = pairs_.second_entry[e];  // a pair not touching holds zero force and torque
-      f -= pairs_.force_on_i[k];
-      t += pairs_.torque_on_j[k];
+      const auto& second = pairs_.second_side[e];  // a pair not touching holds zeros
+      f -= second.force_on_i;
+      t += second.torque_on_j;
     }
     b.force[j] = f + b.mass[j] * g;
     b.torque[j] = t;

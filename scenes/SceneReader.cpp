@@ -273,11 +273,23 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
 
   // Contact model slots.
   if (const auto c = find_section(sources, "contact")) {
-    c->allow_only({"rolling", "epsd_damping_ratio", "cohesion", "cohesion_energy_density_j_m3", "clamp_normal_force"});
+    c->allow_only({"rolling", "epsd_damping_ratio", "cdt_lever", "cdt_normal_force", "cdt_clamp", "cohesion",
+                   "cohesion_energy_density_j_m3", "clamp_normal_force"});
     const std::string rolling = c->choice("rolling", {"constant_directional_torque", "epsd", "none"}, "constant_directional_torque");
     if (rolling == "none") scene.model.rolling = NoRollingResistance{};
     else if (rolling == "epsd") scene.model.rolling = ElasticPlasticSpringDashpot{c->number_or("epsd_damping_ratio", 0.3, 0, 10, false, false)};
-    else scene.model.rolling = ConstantDirectionalTorque{};
+    if (rolling != "constant_directional_torque")
+      for (const char* key : {"cdt_lever", "cdt_normal_force", "cdt_clamp"})
+        if (c->has(key)) c->fail(key, "applies only to rolling: constant_directional_torque (rolling is '" + rolling + "')");
+    if (rolling == "constant_directional_torque") {
+      ConstantDirectionalTorque cdt;
+      cdt.lever = c->choice("cdt_lever", {"contact_arm", "effective_radius"}, "contact_arm") == "effective_radius"
+                      ? CdtLever::EffectiveRadius
+                      : CdtLever::ContactArm;
+      cdt.elastic_normal_force = c->choice("cdt_normal_force", {"total", "elastic"}, "total") == "elastic";
+      cdt.clamp = c->boolean("cdt_clamp", true);
+      scene.model.rolling = cdt;
+    }
     const std::string coh = c->choice("cohesion", {"none", "sjkr"}, "none");
     if (coh == "sjkr") scene.model.cohesion = SimplifiedJkrCohesion{c->number("cohesion_energy_density_j_m3", 0, 1e9, false, false, "J/m^3")};
     scene.model.clamp_normal_force = c->boolean("clamp_normal_force", false);

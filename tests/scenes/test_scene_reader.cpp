@@ -123,3 +123,24 @@ TEST(SceneReader, TumbleRunExitsNonZeroNamingLineAndKey) {
   EXPECT_NE(err.find("bad.yaml:8"), std::string::npos) << err;
   EXPECT_NE(err.find("fill.colour"), std::string::npos) << err;
 }
+
+TEST(SceneReader, CdtVariantKeysReadAndAreRefusedForOtherLaws) {
+  const std::string base = "duration: {revolutions: 2}\n";
+  const Scene d = parse_scene(scene_text(base, base + "contact: {rolling: constant_directional_torque}\n"), "ok.yaml", kScenes);
+  const auto& def = std::get<ConstantDirectionalTorque>(d.model.rolling);
+  EXPECT_EQ(def.lever, CdtLever::ContactArm);
+  EXPECT_FALSE(def.elastic_normal_force);
+  EXPECT_TRUE(def.clamp);
+  const Scene l = parse_scene(
+      scene_text(base, base + "contact: {cdt_lever: effective_radius, cdt_normal_force: elastic, cdt_clamp: false}\n"), "ok.yaml",
+      kScenes);
+  const auto& lig = std::get<ConstantDirectionalTorque>(l.model.rolling);
+  EXPECT_EQ(lig.lever, CdtLever::EffectiveRadius);
+  EXPECT_TRUE(lig.elastic_normal_force);
+  EXPECT_FALSE(lig.clamp);
+  const InputError e = parse_error(scene_text(base, base + "contact: {rolling: epsd, cdt_lever: effective_radius}\n"));
+  EXPECT_EQ(e.key(), "contact.cdt_lever");
+  EXPECT_NE(std::string(e.what()).find("only to rolling: constant_directional_torque"), std::string::npos) << e.what();
+  const InputError v = parse_error(scene_text(base, base + "contact: {cdt_lever: radius}\n"));
+  EXPECT_EQ(v.key(), "contact.cdt_lever");
+}
