@@ -218,7 +218,8 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
   };
   const double ts_every = scene.output.timeseries_interval_s;
   const double snap_every = scene.output.snapshot_interval_s;
-  double dt = w.settings().time_step_s;  // cut by the stability limit, if the scene sets one
+  // The step in use: the stability limit may cut it between steps.
+  const auto dt = [&w] { return w.settings().time_step_s; };
   std::size_t cuts_logged = 0;
   const auto log_cuts = [&]() {
     const auto& cuts = sim.time_step().cuts;
@@ -230,7 +231,6 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
         << " (bead " << c.bead_id << "), above time_step.stability_limit " << *scene.time_step.stability_limit;
       log.line(s.str());
     }
-    dt = w.settings().time_step_s;
   };
   const double until = options.until_s;
   const auto run_end = [&]() {
@@ -300,12 +300,12 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
         next_snap = sim.rotation_start_s() + snap_every;
       }
     } else {
-      if (!(w.time() + 0.5 * dt < end_time)) break;
+      if (!(w.time() + 0.5 * dt() < end_time)) break;
       const StepProblem p = sim.rotate_step();
       log_cuts();
       if (p) { fail(p); break; }
-      if (w.time() + 0.5 * dt >= next_ts) { write_timeseries(); next_ts += ts_every; }
-      if (w.time() + 0.5 * dt >= next_snap) { write_snap(); next_snap += snap_every; }
+      if (w.time() + 0.5 * dt() >= next_ts) { write_timeseries(); next_ts += ts_every; }
+      if (w.time() + 0.5 * dt() >= next_snap) { write_snap(); next_snap += snap_every; }
       report(false);
     }
     if (options.stop && options.stop->load(std::memory_order_relaxed)) {
@@ -316,15 +316,15 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
                dir.string());
       break;
     }
-    if (ck_every && w.time() + 0.5 * dt >= next_ck) {
-      while (w.time() + 0.5 * dt >= next_ck) next_ck += *ck_every;
+    if (ck_every && w.time() + 0.5 * dt() >= next_ck) {
+      while (w.time() + 0.5 * dt() >= next_ck) next_ck += *ck_every;
       checkpoint();
     } else if (clock::now() - last_ck_wall >= ck_wall_every) {
       checkpoint();
     }
   }
   if (out.ok && !out.stopped_by_signal) {
-    if (std::abs(w.time() - (next_snap - snap_every)) > 0.5 * dt) write_snap();  // the final state
+    if (std::abs(w.time() - (next_snap - snap_every)) > 0.5 * dt()) write_snap();  // the final state
     checkpoint();
   }
   const WorldDiagnostics d = w.diagnostics();

@@ -276,12 +276,12 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
     c->allow_only({"rolling", "epsd_damping_ratio", "cdt_lever", "cdt_normal_force", "cdt_clamp", "cohesion",
                    "cohesion_energy_density_j_m3", "clamp_normal_force"});
     const std::string rolling = c->choice("rolling", {"constant_directional_torque", "epsd", "none"}, "constant_directional_torque");
-    if (rolling == "none") scene.model.rolling = NoRollingResistance{};
-    else if (rolling == "epsd") scene.model.rolling = ElasticPlasticSpringDashpot{c->number_or("epsd_damping_ratio", 0.3, 0, 10, false, false)};
-    if (rolling != "constant_directional_torque")
+    if (rolling != "constant_directional_torque") {
       for (const char* key : {"cdt_lever", "cdt_normal_force", "cdt_clamp"})
         if (c->has(key)) c->fail(key, "applies only to rolling: constant_directional_torque (rolling is '" + rolling + "')");
-    if (rolling == "constant_directional_torque") {
+      if (rolling == "none") scene.model.rolling = NoRollingResistance{};
+      else scene.model.rolling = ElasticPlasticSpringDashpot{c->number_or("epsd_damping_ratio", 0.3, 0, 10, false, false)};
+    } else {
       ConstantDirectionalTorque cdt;
       cdt.lever = c->choice("cdt_lever", {"contact_arm", "effective_radius"}, "contact_arm") == "effective_radius"
                       ? CdtLever::EffectiveRadius

@@ -3,6 +3,7 @@
 #include "engine/World.hpp"
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 namespace tumble::test {
@@ -11,15 +12,18 @@ inline Material ca() { return {"CA", 1280, 2.8e6, 0.4, 1e6}; }
 inline Material steel() { return {"steel", 7800, 182e9, 0.3, 0}; }
 
 // Two materials: 0 = CA (beads), 1 = steel (walls).
+// tweak, if given, changes the settings last (skin, bead order, ...).
 inline World make_world(double dt, PairProperties bead_bead, PairProperties bead_wall,
                         ContactModel model = {}, Eigen::Vector3d gravity = {0, -9.81, 0},
-                        BeadPairMethod method = BeadPairMethod::CellGrid) {
+                        BeadPairMethod method = BeadPairMethod::CellGrid,
+                        const std::function<void(WorldSettings&)>& tweak = {}) {
   WorldSettings s;
   s.finder.bead_pairs = method;
   s.time_step_s = dt;
   s.gravity_m_s2 = gravity;
   s.model = model;
   s.finder.skin_m = 2e-4;
+  if (tweak) tweak(s);
   PairTable t(2);
   t.set(0, 0, bead_bead);
   t.set(0, 1, bead_wall);
@@ -78,8 +82,8 @@ inline BeadSpec bead(std::int64_t id, double radius, Eigen::Vector3d x, Eigen::V
 
 // A small rotating drum (r = 20 mm, 10 mm deep, 30 rpm) with a few hundred beads of about
 // 1 mm radius thrown in from a jittered lattice: a dense, colliding bed within 1000 steps.
-inline World drum_bed_world(unsigned seed) {
-  World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0});
+inline World drum_bed_world(unsigned seed, const std::function<void(WorldSettings&)>& tweak = {}) {
+  World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0}, BeadPairMethod::CellGrid, tweak);
   w.add_wall({"shell", 1, true, WallShape::TriangleMesh}, cylinder_mesh(0.02, 0.01, 64));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);

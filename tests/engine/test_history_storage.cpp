@@ -11,23 +11,13 @@ using namespace tumble::test;
 
 namespace {
 
-// drum_bed_world's beads and walls in a World of the given rolling law and skin.
+// drum_bed_world in a World of the given rolling law and skin.
 World bed_with(RollingResistanceLaw law, double skin_m = 2e-4) {
-  World w = drum_bed_world(3);
-  WorldSettings s = w.settings();
-  s.model.rolling = law;
-  s.finder.skin_m = skin_m;
-  s.reorder_every_rebuilds = 0;  // a bead order by cell would change the order of the sums
-  PairTable t(2);
-  t.set(0, 0, {0.3, 0.5, 0.01});
-  t.set(0, 1, {0.3, 0.5, 0.01});
-  t.set(1, 1, {0.3, 0.5, 0.01});
-  World v(s, {ca(), steel()}, t);
-  v.add_wall({"shell", 1, true, WallShape::TriangleMesh}, cylinder_mesh(0.02, 0.01, 64));
-  const BeadState& b = w.beads();
-  for (std::size_t i = 0; i < b.size(); ++i) v.add_bead(bead(b.id[i], b.radius[i], b.x[i], b.v[i]));
-  v.set_drum_motion(w.drum_motion());
-  return v;
+  return drum_bed_world(3, [&](WorldSettings& s) {
+    s.model.rolling = law;
+    s.finder.skin_m = skin_m;
+    s.reorder_every_rebuilds = 0;  // a bead order by cell would change the order of the sums
+  });
 }
 
 // A state's touching pairs by bead id (lower id first; the springs are body 1's, so a pair
