@@ -9,9 +9,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # -fno-math-errno lets sqrt compile to one instruction; results are unchanged (IEEE).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
+# No fused multiply-adds behind our back (any build type, any -march): a batch of contacts
+# and one contact at a time must give the same bits (contact/Lanes.hpp).
+add_compile_options(-ffp-contract=off)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TUMBLE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(TUMBLE_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+option(TUMBLE_NATIVE "Compile for the CPU of the machine that builds (-march=native): the contact batches use its widest SIMD registers (contact/Lanes.hpp). OFF for a portable x86-64 binary (SSE2, 2 lanes)" ON)
 if(TUMBLE_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -17,8 +17,12 @@ struct SimplifiedJkrCohesion {
 using CohesionLaw = std::variant<NoCohesion, SimplifiedJkrCohesion>;
 
 // Signed normal force, N, along +normal (negative = attractive).
-TUMBLE_INLINE double cohesion_force(const NoCohesion&, const ContactConstants&, double) { return 0.0; }
-TUMBLE_INLINE double cohesion_force(const SimplifiedJkrCohesion& law, const ContactConstants& c, double overlap) {
+template <class S>
+TUMBLE_INLINE S cohesion_force(const NoCohesion&, const ContactConstantsOf<S>&, S) {
+  return S(0.0);
+}
+template <class S>
+TUMBLE_INLINE S cohesion_force(const SimplifiedJkrCohesion& law, const ContactConstantsOf<S>& c, S overlap) {
   return -law.energy_density_j_m3 * M_PI * c.radius_star * overlap;
 }
 

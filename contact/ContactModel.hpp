@@ -24,55 +24,62 @@ struct ContactModel {
 };
 
 // History the engine keeps per contact while it lasts.
-struct ContactHistory {
-  Eigen::Vector3d tangential_spring = Eigen::Vector3d::Zero();  // xi, m
-  Eigen::Vector3d rolling_spring = Eigen::Vector3d::Zero();     // EPSD torque, N m
+template <class S>
+struct ContactHistoryOf {
+  VecOf<S> tangential_spring = zero_vector<S>();  // xi, m
+  VecOf<S> rolling_spring = zero_vector<S>();     // EPSD torque, N m
 };
+using ContactHistory = ContactHistoryOf<double>;
 
-struct ContactForces {
-  Eigen::Vector3d force_on_1;   // N (body 2 gets the opposite)
-  Eigen::Vector3d torque_on_1;  // N m about the centre of body 1
-  Eigen::Vector3d torque_on_2;  // N m about the centre of body 2
-  double normal_force = 0;      // N, total along +normal
-  bool sliding = false;
+template <class S>
+struct ContactForcesOf {
+  VecOf<S> force_on_1;   // N (body 2 gets the opposite)
+  VecOf<S> torque_on_1;  // N m about the centre of body 1
+  VecOf<S> torque_on_2;  // N m about the centre of body 2
+  S normal_force = 0;    // N, total along +normal
+  MaskOf<S> sliding{};
 };
+using ContactForces = ContactForcesOf<double>;
 
-struct BodyInertia {
-  double inv_inertia_1 = 0;  // 1/(kg m^2)
-  double inv_inertia_2 = 0;  // 0 for a wall
+template <class S>
+struct BodyInertiaOf {
+  S inv_inertia_1 = 0;  // 1/(kg m^2)
+  S inv_inertia_2 = 0;  // 0 for a wall
 };
+using BodyInertia = BodyInertiaOf<double>;
 
 // The pipeline with the slot laws as types: the engine's force loop picks the types once per
-// step (std::visit outside the loop), so every law is inlined into the loop.
-template <class Rolling, class Cohesion>
-TUMBLE_INLINE ContactForces evaluate_contact_laws(const Rolling& rolling, const Cohesion& cohesion,
-                                           bool clamp_normal_force, const ContactConstants& c,
-                                           const ContactGeometry& g, const RelativeMotion& m,
-                                           const BodyInertia& inertia, double dt,
-                                           ContactHistory& history) {
-  const Eigen::Vector3d& n = g.normal;
+// step (std::visit outside the loop), so every law is inlined into the loop. S = double
+// evaluates one contact, S = Lanes a batch of kLanes contacts (contact/Lanes.hpp).
+template <class S, class Rolling, class Cohesion>
+TUMBLE_INLINE ContactForcesOf<S> evaluate_contact_laws(const Rolling& rolling, const Cohesion& cohesion,
+                                                       bool clamp_normal_force, const ContactConstantsOf<S>& c,
+                                                       const ContactGeometryOf<S>& g, const RelativeMotionOf<S>& m,
+                                                       const BodyInertiaOf<S>& inertia, double dt,
+                                                       ContactHistoryOf<S>& history) {
+  const VecOf<S>& n = g.normal;
   // Normal slot and damping slot.
-  const HertzNormal hertz = hertz_normal(c, g.overlap);
-  const double v_n = m.velocity.dot(n);  // < 0 when approaching
-  const double damping_n = viscoelastic_damping_coefficient(c.beta, hertz.stiffness, c.mass_star);
-  double f_n = hertz.force + damping_n * v_n;
+  const HertzNormalOf<S> hertz = hertz_normal<S>(c, g.overlap);
+  const S v_n = dot(m.velocity, n);  // < 0 when approaching
+  const S damping_n = viscoelastic_damping_coefficient<S>(c.beta, hertz.stiffness, c.mass_star);
+  S f_n = hertz.force + damping_n * v_n;
   // Cohesion slot.
-  f_n += cohesion_force(cohesion, c, g.overlap);
-  if (clamp_normal_force && f_n < 0) f_n = 0;
+  f_n += cohesion_force<S>(cohesion, c, g.overlap);
+  if (clamp_normal_force) f_n = select(f_n < 0.0, S(0.0), f_n);
   // Tangential slot.
-  const Eigen::Vector3d v_t = m.velocity - v_n * n;
-  const MindlinTangential t =
-      mindlin_tangential(c, mindlin_spring(c, hertz.stiffness, damping_n), f_n, n, v_t, dt, history.tangential_spring);
+  const VecOf<S> v_t = m.velocity - v_n * n;
+  const MindlinTangentialOf<S> t = mindlin_tangential<S>(c, mindlin_spring<S>(c, hertz.stiffness, damping_n), f_n, n,
+                                                         v_t, dt, history.tangential_spring);
   history.tangential_spring = t.spring;
   // Rolling slot.
-  const RollingInput rin{c, g, m, f_n, hertz.force, hertz.stiffness, inertia.inv_inertia_1,
-                         inertia.inv_inertia_2, dt, history.rolling_spring};
-  const RollingTorque r = rolling_torque(rolling, rin);
+  const RollingInputOf<S> rin{c, g, m, f_n, hertz.force, hertz.stiffness, inertia.inv_inertia_1,
+                              inertia.inv_inertia_2, dt, history.rolling_spring};
+  const RollingTorqueOf<S> r = rolling_torque<S>(rolling, rin);
   history.rolling_spring = r.spring;
 
-  ContactForces out;
+  ContactForcesOf<S> out;
   out.force_on_1 = f_n * n + t.force;
-  const Eigen::Vector3d n_x_ft = n.cross(t.force);
+  const VecOf<S> n_x_ft = cross(n, t.force);
   // The tangential force acts at the contact point: -arm1 n from centre 1, +arm2 n from centre 2.
   out.torque_on_1 = -g.arm1 * n_x_ft + r.on_1;
   out.torque_on_2 = -g.arm2 * n_x_ft + r.on_2;
@@ -88,7 +95,7 @@ inline ContactForces evaluate_contact(const ContactModel& model, const ContactCo
                                       ContactHistory& history) {
   return std::visit(
       [&](const auto& rolling, const auto& cohesion) {
-        return evaluate_contact_laws(rolling, cohesion, model.clamp_normal_force, c, g, m, inertia, dt, history);
+        return evaluate_contact_laws<double>(rolling, cohesion, model.clamp_normal_force, c, g, m, inertia, dt, history);
       },
       model.rolling, model.cohesion);
 }

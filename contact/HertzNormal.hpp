@@ -7,13 +7,16 @@
 
 namespace tumble {
 
-struct HertzNormal {
-  double force = 0;      // N, along +normal (pushes body 1 away from body 2)
-  double stiffness = 0;  // S_n, N/m
+template <class S>
+struct HertzNormalOf {
+  S force = 0;      // N, along +normal (pushes body 1 away from body 2)
+  S stiffness = 0;  // S_n, N/m
 };
+using HertzNormal = HertzNormalOf<double>;
 
-TUMBLE_INLINE HertzNormal hertz_normal(const ContactConstants& c, double overlap) {
-  const double root = std::sqrt(c.radius_star * overlap);
+template <class S>
+TUMBLE_INLINE HertzNormalOf<S> hertz_normal(const ContactConstantsOf<S>& c, S overlap) {
+  const S root = lane_sqrt(c.radius_star * overlap);
   return {4.0 / 3.0 * c.youngs_star * root * overlap, 2.0 * c.youngs_star * root};
 }
 

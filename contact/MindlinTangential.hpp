@@ -12,55 +12,71 @@
 
 namespace tumble {
 
-struct MindlinTangential {
-  Eigen::Vector3d force;   // N, on body 1, in the tangent plane
-  Eigen::Vector3d spring;  // xi after this step, m
-  bool sliding = false;    // the Coulomb limit was reached
+template <class S>
+struct MindlinTangentialOf {
+  VecOf<S> force;    // N, on body 1, in the tangent plane
+  VecOf<S> spring;   // xi after this step, m
+  MaskOf<S> sliding;  // the Coulomb limit was reached
 };
+using MindlinTangential = MindlinTangentialOf<double>;
 
-TUMBLE_INLINE Eigen::Vector3d rotate_into_plane(const Eigen::Vector3d& v, const Eigen::Vector3d& n) {
-  const double len2 = v.squaredNorm();
-  if (len2 == 0) return v;
-  const double vn = v.dot(n);
-  const Eigen::Vector3d p = v - vn * n;
+// Per lane: v with its normal part projected out and its length kept.
+template <class S>
+TUMBLE_INLINE VecOf<S> rotate_into_plane(const VecOf<S>& v, const VecOf<S>& n) {
+  const S len2 = squared_norm(v);
+  const S vn = dot(v, n);
+  const VecOf<S> p = v - vn * n;
   // Length kept: p sqrt(|v|^2 / |p|^2) = p / sqrt(1 - r), r = (v.n)^2 / |v|^2. Between two steps
   // the normal turns little and r is tiny: then the series 1 + r/2 + 3r^2/8 is exact in double
   // precision (the next term, 5r^3/16, is below 1e-18) and saves a square root.
-  const double r = vn * vn / len2;
-  if (r < 1e-6) return p * (1.0 + r * (0.5 + 0.375 * r));
-  const double p2 = p.squaredNorm();
-  if (p2 == 0) return Eigen::Vector3d::Zero();
-  return p * std::sqrt(len2 / p2);
+  const MaskOf<S> none = len2 == 0.0;
+  const S r = vn * vn / select(none, S(1.0), len2);
+  VecOf<S> out = p * (1.0 + r * (0.5 + 0.375 * r));
+  const MaskOf<S> exact = !(r < 1e-6);
+  if (any(exact)) {  // a normal that turned by more than 0.06 degrees (rare)
+    const S p2 = squared_norm(p);
+    const MaskOf<S> flat = p2 == 0.0;
+    const VecOf<S> kept = p * lane_sqrt(len2 / select(flat, S(1.0), p2));
+    out = select(exact, select(flat, zero_vector<S>(), kept), out);
+  }
+  return select(none, v, out);
+}
+
+inline Eigen::Vector3d rotate_into_plane(const Eigen::Vector3d& v, const Eigen::Vector3d& n) {
+  return rotate_into_plane<double>(v, n);
 }
 
 // The tangential spring and dashpot from the normal ones (same R*, delta, m*, beta):
 //   S_t = 8 G* sqrt(R* delta) = S_n (4 G* / E*),
 //   2 sqrt(5/6) beta sqrt(S_t m*) = (normal damping coefficient) sqrt(4 G* / E*).
-struct MindlinSpring {
-  double stiffness = 0;  // S_t, N/m
-  double damping = 0;    // N s/m, <= 0
+template <class S>
+struct MindlinSpringOf {
+  S stiffness = 0;  // S_t, N/m
+  S damping = 0;    // N s/m, <= 0
 };
 
-TUMBLE_INLINE MindlinSpring mindlin_spring(const ContactConstants& c, double normal_stiffness, double normal_damping) {
+template <class S>
+TUMBLE_INLINE MindlinSpringOf<S> mindlin_spring(const ContactConstantsOf<S>& c, S normal_stiffness, S normal_damping) {
   return {c.tangential_stiffness_ratio * normal_stiffness, c.sqrt_tangential_stiffness_ratio * normal_damping};
 }
 
 // normal_force: the total normal force (elastic + damping) used for the Coulomb limit; a
 // negative value (the unclamped damping pulling near the end of a contact) allows no friction.
-TUMBLE_INLINE MindlinTangential mindlin_tangential(const ContactConstants& c, const MindlinSpring& spring,
-                                            double normal_force, const Eigen::Vector3d& n,
-                                            const Eigen::Vector3d& v_t, double dt,
-                                            const Eigen::Vector3d& spring_before) {
-  const double s_t = spring.stiffness;
-  Eigen::Vector3d xi = rotate_into_plane(spring_before, n) + v_t * dt;
-  Eigen::Vector3d f = -s_t * xi + spring.damping * v_t;
-  const double limit = c.sliding_friction * std::max(normal_force, 0.0);
-  const double f2 = f.squaredNorm();
-  bool sliding = false;
-  if (f2 > limit * limit) {
-    sliding = true;
-    f = f2 > 0 ? Eigen::Vector3d(f * (limit / std::sqrt(f2))) : Eigen::Vector3d::Zero();
-    xi = -f / s_t;
+template <class S>
+TUMBLE_INLINE MindlinTangentialOf<S> mindlin_tangential(const ContactConstantsOf<S>& c, const MindlinSpringOf<S>& spring,
+                                                        S normal_force, const VecOf<S>& n, const VecOf<S>& v_t,
+                                                        double dt, const VecOf<S>& spring_before) {
+  const S s_t = spring.stiffness;
+  VecOf<S> xi = rotate_into_plane<S>(spring_before, n) + v_t * S(dt);
+  VecOf<S> f = -s_t * xi + spring.damping * v_t;
+  const S limit = c.sliding_friction * lane_max(normal_force, S(0.0));
+  const S f2 = squared_norm(f);
+  const MaskOf<S> sliding = f2 > limit * limit;
+  if (any(sliding)) {  // scaled back to the Coulomb limit: |S_t xi| = mu_s F_n
+    const MaskOf<S> some = f2 > 0.0;
+    const VecOf<S> capped = select(some, VecOf<S>(f * (limit / lane_sqrt(select(some, f2, S(1.0))))), zero_vector<S>());
+    f = select(sliding, capped, f);
+    xi = select(sliding, VecOf<S>(-capped / s_t), xi);
   }
   return {f, xi, sliding};
 }

@@ -47,70 +47,86 @@ inline bool keeps_rolling_spring_of(const RollingResistanceLaw& law) {
   return std::visit([](const auto& l) { return keeps_rolling_spring<std::decay_t<decltype(l)>>; }, law);
 }
 
-struct RollingTorque {
-  Eigen::Vector3d on_1 = Eigen::Vector3d::Zero();  // N m, about the centre of body 1
-  Eigen::Vector3d on_2 = Eigen::Vector3d::Zero();  // N m, about the centre of body 2
-  Eigen::Vector3d spring = Eigen::Vector3d::Zero();  // EPSD spring torque after the step
+template <class S>
+struct RollingTorqueOf {
+  VecOf<S> on_1 = zero_vector<S>();    // N m, about the centre of body 1
+  VecOf<S> on_2 = zero_vector<S>();    // N m, about the centre of body 2
+  VecOf<S> spring = zero_vector<S>();  // EPSD spring torque after the step
 };
+using RollingTorque = RollingTorqueOf<double>;
 
-struct RollingInput {
-  const ContactConstants& c;
-  const ContactGeometry& g;
-  const RelativeMotion& m;
-  double normal_force;     // N, total; negative counts as zero
-  double elastic_normal_force;  // N, the Hertz part alone
-  double normal_stiffness; // S_n, N/m
-  double inv_inertia_1;    // 1/I1, 1/(kg m^2); 0 for a locked or kinematic body
-  double inv_inertia_2;
+template <class S>
+struct RollingInputOf {
+  const ContactConstantsOf<S>& c;
+  const ContactGeometryOf<S>& g;
+  const RelativeMotionOf<S>& m;
+  S normal_force;          // N, total; negative counts as zero
+  S elastic_normal_force;  // N, the Hertz part alone
+  S normal_stiffness;      // S_n, N/m
+  S inv_inertia_1;         // 1/I1, 1/(kg m^2); 0 for a locked or kinematic body
+  S inv_inertia_2;
   double dt;               // s
-  Eigen::Vector3d spring_before;  // EPSD history, N m
+  VecOf<S> spring_before;  // EPSD history, N m
 };
+using RollingInput = RollingInputOf<double>;
 
-TUMBLE_INLINE RollingTorque rolling_torque(const NoRollingResistance&, const RollingInput&) { return {}; }
+template <class S>
+TUMBLE_INLINE RollingTorqueOf<S> rolling_torque(const NoRollingResistance&, const RollingInputOf<S>&) {
+  return {};
+}
 
-TUMBLE_INLINE RollingTorque rolling_torque(const ConstantDirectionalTorque& law, const RollingInput& in) {
-  RollingTorque out;
-  const double w = in.m.spin.norm();
-  const double fn = std::max(law.elastic_normal_force ? in.elastic_normal_force : in.normal_force, 0.0);
-  if (w == 0 || fn == 0) return out;
-  const Eigen::Vector3d dir = in.m.spin * (1.0 / w);
+template <class S>
+TUMBLE_INLINE RollingTorqueOf<S> rolling_torque(const ConstantDirectionalTorque& law, const RollingInputOf<S>& in) {
+  RollingTorqueOf<S> out;
+  const S w = lane_sqrt(squared_norm(in.m.spin));
+  const S fn = lane_max(law.elastic_normal_force ? in.elastic_normal_force : in.normal_force, S(0.0));
+  const MaskOf<S> idle = w == 0.0 || fn == 0.0;  // no torque (and no division by w)
+  if (!any(!idle)) return out;
+  const VecOf<S> dir = in.m.spin * (1.0 / select(idle, S(1.0), w));
   const bool arms = law.lever == CdtLever::ContactArm;
   // A wall (arm2 = 0) gets no torque; with the R* lever its reaction is not applied either.
-  double m1 = in.c.rolling_friction * fn * (arms ? in.g.arm1 : in.c.radius_star);
-  double m2 = in.c.rolling_friction * fn * (arms ? in.g.arm2 : (in.g.arm2 > 0 ? in.c.radius_star : 0.0));
+  S m1 = in.c.rolling_friction * fn * (arms ? in.g.arm1 : in.c.radius_star);
+  S m2 = in.c.rolling_friction * fn * (arms ? in.g.arm2 : select(in.g.arm2 > 0.0, in.c.radius_star, S(0.0)));
   if (law.clamp) {
-    const double dw = in.dt * (m1 * in.inv_inertia_1 + m2 * in.inv_inertia_2);
-    if (dw > w) {
-      const double s = w / dw;
-      m1 *= s;
-      m2 *= s;
+    const S dw = in.dt * (m1 * in.inv_inertia_1 + m2 * in.inv_inertia_2);
+    const MaskOf<S> reverses = dw > w;
+    if (any(reverses)) {
+      const S s = w / select(reverses, dw, S(1.0));
+      m1 = select(reverses, S(m1 * s), m1);
+      m2 = select(reverses, S(m2 * s), m2);
     }
   }
-  out.on_1 = -m1 * dir;
-  out.on_2 = m2 * dir;
+  out.on_1 = select(idle, zero_vector<S>(), VecOf<S>(-m1 * dir));
+  out.on_2 = select(idle, zero_vector<S>(), VecOf<S>(m2 * dir));
   return out;
 }
 
-TUMBLE_INLINE RollingTorque rolling_torque(const ElasticPlasticSpringDashpot& law, const RollingInput& in) {
-  RollingTorque out;
-  const Eigen::Vector3d& n = in.g.normal;
-  const Eigen::Vector3d w_r = in.m.spin - in.m.spin.dot(n) * n;
-  const double r = in.c.radius_star;
-  const double k_r = 2.25 * in.normal_stiffness * in.c.rolling_friction * in.c.rolling_friction * r * r;
-  Eigen::Vector3d spring = rotate_into_plane(in.spring_before, n) - k_r * w_r * in.dt;
-  const double limit = in.c.rolling_friction * r * std::max(in.normal_force, 0.0);
-  const double s2 = spring.squaredNorm();
-  Eigen::Vector3d total = spring;
-  if (s2 > limit * limit) {
-    spring = s2 > 0 ? Eigen::Vector3d(spring * (limit / std::sqrt(s2))) : Eigen::Vector3d::Zero();
-    total = spring;
-  } else {
-    const double inv_sum = in.inv_inertia_1 + in.inv_inertia_2;
-    if (inv_sum > 0) {
-      const double i_r = 1.0 / inv_sum;
-      total -= law.viscous_damping_ratio * 2.0 * std::sqrt(i_r * k_r) * w_r;
-    }
+template <class S>
+TUMBLE_INLINE RollingTorqueOf<S> rolling_torque(const ElasticPlasticSpringDashpot& law, const RollingInputOf<S>& in) {
+  RollingTorqueOf<S> out;
+  const VecOf<S>& n = in.g.normal;
+  const VecOf<S> w_r = in.m.spin - dot(in.m.spin, n) * n;
+  const S r = in.c.radius_star;
+  const S k_r = 2.25 * in.normal_stiffness * in.c.rolling_friction * in.c.rolling_friction * r * r;
+  VecOf<S> spring = rotate_into_plane<S>(in.spring_before, n) - k_r * w_r * S(in.dt);
+  const S limit = in.c.rolling_friction * r * lane_max(in.normal_force, S(0.0));
+  const S s2 = squared_norm(spring);
+  const MaskOf<S> capped = s2 > limit * limit;
+  VecOf<S> total = spring;
+  if (any(capped)) {
+    const MaskOf<S> some = s2 > 0.0;
+    const VecOf<S> at_limit =
+        select(some, VecOf<S>(spring * (limit / lane_sqrt(select(some, s2, S(1.0))))), zero_vector<S>());
+    spring = select(capped, at_limit, spring);
   }
+  // Below the limit the dashpot adds to the spring torque.
+  const S inv_sum = in.inv_inertia_1 + in.inv_inertia_2;
+  const MaskOf<S> damped = !capped && inv_sum > 0.0;
+  if (any(damped)) {
+    const S i_r = 1.0 / select(damped, inv_sum, S(1.0));
+    total = select(damped, VecOf<S>(total - law.viscous_damping_ratio * 2.0 * lane_sqrt(i_r * k_r) * w_r), total);
+  }
+  total = select(capped, spring, total);
   out.on_1 = total;
   out.on_2 = -total;
   out.spring = spring;

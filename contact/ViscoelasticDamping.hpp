@@ -8,8 +8,9 @@
 
 namespace tumble {
 
-TUMBLE_INLINE double viscoelastic_damping_coefficient(double beta, double stiffness, double mass_star) {
-  return 2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(stiffness * mass_star);  // N s/m, <= 0
+template <class S>
+TUMBLE_INLINE S viscoelastic_damping_coefficient(S beta, S stiffness, S mass_star) {
+  return 2.0 * std::sqrt(5.0 / 6.0) * beta * lane_sqrt(stiffness * mass_star);  // N s/m, <= 0
 }
 
 }  // namespace tumble

@@ -1,6 +1,7 @@
 #include "engine/BulletContactFinder.hpp"
 
 #include "contact/TriangleGeometry.hpp"
+#include "engine/FixedOrderTransform.hpp"
 
 #include <btBulletCollisionCommon.h>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
@@ -251,7 +252,7 @@ double BulletContactFinder::wall_reach(int body) const { return impl_->walls[bod
 void BulletContactFinder::set_wall_transform(int body, const Eigen::Isometry3d& body_to_world) {
   Wall& w = *impl_->walls[body];
   w.body_to_world = body_to_world;
-  w.world_to_body = body_to_world.inverse();
+  w.world_to_body = rigid_inverse(body_to_world);
 }
 
 void BulletContactFinder::reset_beads() {
@@ -371,7 +372,7 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
         m.keep[k] = hits.count > 0 && -hits.hit[0].overlap < skin;
         continue;
       }
-      const Eigen::Vector3d p = w.world_to_body * x[bead];
+      const Eigen::Vector3d p = transformed(w.world_to_body, x[bead]);
       const double look = reach + kLookAhead * skin;
       NearTriangleList near(w.mesh, p, reach, mine);
       const btVector3 e(look, look, look);
@@ -406,7 +407,7 @@ void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre,
                                         WallHits& out) const {
   const Wall& w = *impl_->walls[body];
   out.count = 0;
-  const Eigen::Vector3d p = w.world_to_body * centre;
+  const Eigen::Vector3d p = transformed(w.world_to_body, centre);
   const double reach = radius + max_gap;
   if (w.shape == WallShape::ConvexHull) {
     btSphereShape sphere(radius);
@@ -426,7 +427,7 @@ void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre,
     const double len = normal.norm();
     if (!(len > 0)) return;
     normal /= len;
-    out.hit[0] = {w.body_to_world.linear() * normal, w.body_to_world * eig(result.point), -result.distance};
+    out.hit[0] = {rotated(w.body_to_world.linear(), normal), transformed(w.body_to_world, eig(result.point)), -result.distance};
     out.count = 1;
     return;
   }
@@ -456,7 +457,7 @@ void BulletContactFinder::mesh_contacts(int body, const Eigen::Vector3d& centre,
                                         ForEachTriangle&& for_each, WallHits& out) const {
   const Wall& w = *impl_->walls[body];
   out.count = 0;
-  const Eigen::Vector3d p = w.world_to_body * centre;
+  const Eigen::Vector3d p = transformed(w.world_to_body, centre);
   const double reach = radius + max_gap;
   NearTriangles near(w.mesh, p, reach);
   for_each(near);
@@ -489,12 +490,12 @@ void BulletContactFinder::mesh_contacts(int body, const Eigen::Vector3d& centre,
     const double dist = std::sqrt(h.distance2);
     if (!(dist > 0)) continue;  // centre on the surface: no direction (overlap = radius is caught earlier)
     const Eigen::Vector3d n_body = (p - h.point) / dist;
-    const Eigen::Vector3d n_world = w.body_to_world.linear() * n_body;
+    const Eigen::Vector3d n_world = rotated(w.body_to_world.linear(), n_body);
     bool merged = false;
     for (int q = 0; q < out.count; ++q)
       if (out.hit[q].normal.dot(n_world) > impl_->cos_merge) merged = true;
     if (merged) continue;
-    out.hit[out.count++] = {n_world, w.body_to_world * h.point, radius - dist};
+    out.hit[out.count++] = {n_world, transformed(w.body_to_world, h.point), radius - dist};
   }
 }
 

@@ -1,6 +1,7 @@
 #include "engine/World.hpp"
 
 #include "contact/EffectiveProperties.hpp"
+#include "engine/PairBatch.hpp"
 
 #include <omp.h>
 
@@ -230,24 +231,35 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
   const double dt = settings_.time_step_s;
   auto& b = beads_;
   const bool clamp = settings_.model.clamp_normal_force;
-  const Eigen::Vector3d wall_spin(0, 0, drum_omega());
-  const double now = time_;
   double worst = 0;
   const std::size_t n = b.size();
-#pragma omp parallel for reduction(max : worst) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
-    // Candidates in chunks: first a branch-free pass that finds the touching ones (the test
-    // is unpredictable, and a mispredicted branch per candidate costs more than the test),
-    // then the contact laws on those only.
-    constexpr int kChunk = 32;
-    const int k_end = pairs_.first_start[i + 1];
-    for (int base = pairs_.first_start[i]; base < k_end; base += kChunk) {
-      const int end = std::min(k_end, base + kChunk);
-      int touching[kChunk];
+  const auto coefficients_of = [this](int mat_a, int mat_b) -> const ContactConstants& {
+    return coefficients(mat_a, mat_b);
+  };
+  // Blocks of beads: their touching pairs are gathered first (a branch-free pass: the test is
+  // unpredictable, and a mispredicted branch per candidate costs more than the test), then
+  // evaluated kLanes at a time (engine/PairBatch.hpp), then summed per bead in pair order.
+  constexpr std::size_t kBlock = 64;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  if (force_scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+    force_scratch_.resize(omp_get_max_threads());
+#pragma omp parallel reduction(max : worst)
+  {
+    ForceScratch& scratch = force_scratch_[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (std::size_t block = 0; block < blocks; ++block) {
+      const std::size_t i0 = block * kBlock, i1 = std::min(n, i0 + kBlock);
+      const int k0 = pairs_.first_start[i0], k1 = pairs_.first_start[i1];
+      const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
+      if (scratch.touching.size() < room) {  // grows a few times, then never
+        scratch.touching.resize(room + room / 4);
+        scratch.force.resize(room + room / 4);
+        scratch.torque.resize(room + room / 4);
+      }
+      int* touching = scratch.touching.data();
       int count = 0;
-      for (int k = base; k < end; ++k) {
-        const int j = pairs_.pair[k].second;
+      for (int k = k0; k < k1; ++k) {
+        const auto [i, j] = pairs_.pair[k];
         const double sum_r = b.radius[i] + b.radius[j];
         const bool touch = (b.x[i] - b.x[j]).squaredNorm() < sum_r * sum_r;
         touching[count] = k;
@@ -261,95 +273,93 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
           second.torque_on_j.setZero();
         }
       }
-      for (int q = 0; q < count; ++q) {
-        const int k = touching[q];
-        const int j = pairs_.pair[k].second;
-        const Eigen::Vector3d d = b.x[i] - b.x[j];
-        const double sum_r = b.radius[i] + b.radius[j];
-        const double dist = std::sqrt(d.squaredNorm());
-        ContactGeometry g;
-        g.normal = d * (1.0 / dist);  // from j (body 2) to i (body 1)
-        g.overlap = sum_r - dist;
-        g.arm1 = b.radius[i] - 0.5 * g.overlap;
-        g.arm2 = b.radius[j] - 0.5 * g.overlap;
-        RelativeMotion m;
-        m.velocity = b.v[i] - b.v[j] + b.w[i].cross(-g.arm1 * g.normal) - b.w[j].cross(g.arm2 * g.normal);
-        m.spin = b.w[i] - b.w[j];
-        ContactConstants c = coefficients(b.material[i], b.material[j]);
-        const PairConstants& pc = pairs_.constants[k];
-        c.radius_star = pc.radius_star;
-        c.mass_star = pc.mass_star;
-        ContactHistory history;
-        history.tangential_spring = pairs_.tangential_spring[k];
-        if constexpr (keeps_rolling_spring<Rolling>) history.rolling_spring = pairs_.rolling_spring[k];
-        const ContactForces f = evaluate_contact_laws(rolling, cohesion, clamp, c, g, m,
-                                                      {b.inv_inertia[i], b.inv_inertia[j]}, dt, history);
-        pairs_.tangential_spring[k] = history.tangential_spring;
-        if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k] = history.rolling_spring;
-        pairs_.touching[k] = 1;
-        auto& second = pairs_.second_side[pairs_.second_slot[k]];
-        second.force_on_i = f.force_on_1;
-        second.torque_on_j = f.torque_on_2;
-        f_i += f.force_on_1;
-        t_i += f.torque_on_1;
-        // Overlap over the smaller diameter; the division only when the maximum grows.
-        const double d_min = 2.0 * std::min(b.radius[i], b.radius[j]);
-        if (g.overlap > worst * d_min) worst = g.overlap / d_min;
+      PairBatchResult batch;
+      for (int q = 0; q < count; q += kLanes) {
+        const int lanes = std::min(kLanes, count - q);
+        evaluate_pair_batch(rolling, cohesion, clamp, dt, b, pairs_, coefficients_of, touching + q, lanes, batch);
+        for (int l = 0; l < lanes; ++l) {
+          scratch.force[q + l] = batch.force_on_first[l];
+          scratch.torque[q + l] = batch.torque_on_first[l];
+        }
+        worst = std::max(worst, batch.max_overlap_ratio);
+      }
+      int q = 0;
+      for (std::size_t i = i0; i < i1; ++i) {
+        Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
+        for (; q < count && static_cast<std::size_t>(pairs_.pair[touching[q]].first) == i; ++q) {
+          f_i += scratch.force[q];
+          t_i += scratch.torque[q];
+        }
+        worst = std::max(worst, add_wall_contacts(rolling, cohesion, i, f_i, t_i));
+        b.force[i] = f_i;  // completed in accumulate_forces
+        b.torque[i] = t_i;
       }
     }
-    for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
-      const int body = walls_.pair[k].second;
-      WallHits hits;
-      const int tri0 = walls_.triangle_start[k];
-      finder_->wall_contacts(body, b.x[i], b.radius[i], walls_.triangles.data() + tri0,
-                             walls_.triangle_start[k + 1] - tri0, hits);
-      bool any_hit = false;
-      for (int h = 0; h < hits.count; ++h) any_hit |= hits.hit[h].overlap > 0;
-      if (!any_hit && !walls_.touching[k]) continue;  // not touching, and no slot to clear
-      const auto old = walls_.slots[k];
-      auto& slots = walls_.slots[k];
-      slots = {};
-      ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
-      c.radius_star = b.radius[i];
-      c.mass_star = b.mass[i];
-      int used = 0;
-      for (int h = 0; h < hits.count && used < WallCandidateList::kSlots; ++h) {
-        if (!(hits.hit[h].overlap > 0)) continue;
-        const WallHit& hit = hits.hit[h];
-        WallContactSlot& slot = slots[used++];
-        // The history follows the contact whose normal is closest to this one.
-        double best = kSlotMatchCos;
-        for (const auto& o : old)
-          if (o.active && o.normal.dot(hit.normal) > best) {
-            best = o.normal.dot(hit.normal);
-            slot.history = o.history;
-          }
-        slot.normal = hit.normal;
-        slot.active = true;
-        ContactGeometry g;
-        g.normal = hit.normal;  // from the wall (body 2) to the bead (body 1)
-        g.overlap = hit.overlap;
-        g.arm1 = b.radius[i] - hit.overlap;
-        g.arm2 = 0;
-        RelativeMotion m;
-        const Eigen::Vector3d wall_velocity = wall_spin.cross(hit.point);
-        m.velocity = b.v[i] + b.w[i].cross(-g.arm1 * g.normal) - wall_velocity;
-        m.spin = b.w[i] - wall_spin;
-        const ContactForces f =
-            evaluate_contact_laws(rolling, cohesion, clamp, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
-        f_i += f.force_on_1;
-        t_i += f.torque_on_1;
-        if (hit.overlap > worst * 2.0 * b.radius[i]) worst = hit.overlap / (2.0 * b.radius[i]);
-      }
-      walls_.touching[k] = used > 0;
-      if (used > 0 && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
-        b.first_wall_contact_s[i] = now;
-    }
-    b.force[i] = f_i;  // completed in accumulate_forces
-    b.torque[i] = t_i;
   }
   last_max_overlap_ = worst;
   times_.forces += omp_get_wtime() - t0;
+}
+
+template <class Rolling, class Cohesion>
+double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, std::size_t i,
+                                Eigen::Vector3d& f_i, Eigen::Vector3d& t_i) {
+  // Bead i's wall candidates, one contact at a time (a bead touches few walls), added to its
+  // force and torque; returns the largest overlap over the diameter.
+  const double dt = settings_.time_step_s;
+  auto& b = beads_;
+  const bool clamp = settings_.model.clamp_normal_force;
+  const Eigen::Vector3d wall_spin(0, 0, drum_omega());
+  const double now = time_;
+  double worst = 0;
+  for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
+    const int body = walls_.pair[k].second;
+    WallHits hits;
+    const int tri0 = walls_.triangle_start[k];
+    finder_->wall_contacts(body, b.x[i], b.radius[i], walls_.triangles.data() + tri0,
+                           walls_.triangle_start[k + 1] - tri0, hits);
+    bool any_hit = false;
+    for (int h = 0; h < hits.count; ++h) any_hit |= hits.hit[h].overlap > 0;
+    if (!any_hit && !walls_.touching[k]) continue;  // not touching, and no slot to clear
+    const auto old = walls_.slots[k];
+    auto& slots = walls_.slots[k];
+    slots = {};
+    ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
+    c.radius_star = b.radius[i];
+    c.mass_star = b.mass[i];
+    int used = 0;
+    for (int h = 0; h < hits.count && used < WallCandidateList::kSlots; ++h) {
+      if (!(hits.hit[h].overlap > 0)) continue;
+      const WallHit& hit = hits.hit[h];
+      WallContactSlot& slot = slots[used++];
+      // The history follows the contact whose normal is closest to this one.
+      double best = kSlotMatchCos;
+      for (const auto& o : old)
+        if (o.active && o.normal.dot(hit.normal) > best) {
+          best = o.normal.dot(hit.normal);
+          slot.history = o.history;
+        }
+      slot.normal = hit.normal;
+      slot.active = true;
+      ContactGeometry g;
+      g.normal = hit.normal;  // from the wall (body 2) to the bead (body 1)
+      g.overlap = hit.overlap;
+      g.arm1 = b.radius[i] - hit.overlap;
+      g.arm2 = 0;
+      RelativeMotion m;
+      const Eigen::Vector3d wall_velocity = wall_spin.cross(hit.point);
+      m.velocity = b.v[i] + b.w[i].cross(-g.arm1 * g.normal) - wall_velocity;
+      m.spin = b.w[i] - wall_spin;
+      const ContactForces f =
+          evaluate_contact_laws<double>(rolling, cohesion, clamp, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
+      f_i += f.force_on_1;
+      t_i += f.torque_on_1;
+      if (hit.overlap > worst * 2.0 * b.radius[i]) worst = hit.overlap / (2.0 * b.radius[i]);
+    }
+    walls_.touching[k] = used > 0;
+    if (used > 0 && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
+      b.first_wall_contact_s[i] = now;
+  }
+  return worst;
 }
 
 void World::accumulate_forces() {

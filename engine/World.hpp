@@ -134,6 +134,9 @@ class World {
   void fill_pair_constants();
   template <class Rolling, class Cohesion>
   void update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion);
+  template <class Rolling, class Cohesion>
+  double add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, std::size_t i, Eigen::Vector3d& f_i,
+                           Eigen::Vector3d& t_i);
   void remove_lost_beads(const std::vector<std::uint8_t>& keep);
 
   WorldSettings settings_;
@@ -162,6 +165,13 @@ class World {
   std::int64_t rebuilds_ = 0;
   std::vector<std::int64_t> lost_ids_;
   StageTimes times_;
+  // Per thread, the force stage's block buffers (touching pairs of a block of beads and their
+  // results on the first bead); they only grow.
+  struct ForceScratch {
+    std::vector<int> touching;
+    std::vector<Eigen::Vector3d> force, torque;
+  };
+  std::vector<ForceScratch> force_scratch_;
 };
 
 }  // namespace tumble

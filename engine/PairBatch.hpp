@@ -1,0 +1,90 @@
+#pragma once
+// One batch of touching bead pairs through the contact laws at once (contact/Lanes.hpp): the
+// kLanes pairs' state is gathered from the struct-of-arrays beads and the contact table into
+// lanes, the laws run once on all of them, and each lane's results are scattered back: its
+// history and second-side result into the contact table, its force and torque on the first
+// bead into the caller's arrays (which sums them per bead in pair order). A batch of fewer
+// than kLanes pairs fills its spare lanes with its first pair and drops their results.
+//
+// Why: a contact is a chain of dependent square roots and divisions (distance, Hertz root,
+// damping, spin norm); evaluated one at a time the core waits on each. Lanes run kLanes such
+// chains side by side in SIMD registers.
+#include "contact/ContactModel.hpp"
+#include "contact/SpherePair.hpp"
+#include "engine/BeadState.hpp"
+#include "engine/ContactLists.hpp"
+
+#include <algorithm>
+
+namespace tumble {
+
+struct PairBatchResult {
+  Eigen::Vector3d force_on_first[kLanes];   // N, on the pair's first bead
+  Eigen::Vector3d torque_on_first[kLanes];  // N m
+  double max_overlap_ratio = 0;             // largest overlap over the smaller diameter
+};
+
+// ks: count (1..kLanes) indices into the pair list, all touching. coefficients(a, b): the
+// material-pair constants.
+template <class Rolling, class Cohesion, class Coefficients>
+TUMBLE_INLINE void evaluate_pair_batch(const Rolling& rolling, const Cohesion& cohesion, bool clamp_normal_force,
+                                       double dt, const BeadState& b, BeadPairList& pairs,
+                                       const Coefficients& coefficients, const int* ks, int count,
+                                       PairBatchResult& out) {
+  int k[kLanes], i[kLanes], j[kLanes];
+  for (int l = 0; l < kLanes; ++l) {
+    k[l] = ks[l < count ? l : 0];
+    i[l] = pairs.pair[k[l]].first;
+    j[l] = pairs.pair[k[l]].second;
+  }
+  const auto lanes = [](auto&& value_of_lane) { return Lanes(value_of_lane); };
+  const auto vec = [&](const std::vector<Eigen::Vector3d>& a, const int* at) {
+    return Vec3<Lanes>{lanes([&](int l) { return a[at[l]].x(); }), lanes([&](int l) { return a[at[l]].y(); }),
+                       lanes([&](int l) { return a[at[l]].z(); })};
+  };
+  const Lanes r1 = lanes([&](int l) { return b.radius[i[l]]; });
+  const Lanes r2 = lanes([&](int l) { return b.radius[j[l]]; });
+  const ContactGeometryOf<Lanes> g = sphere_pair_geometry<Lanes>(vec(b.x, i), vec(b.x, j), r1, r2);
+  const RelativeMotionOf<Lanes> m = sphere_pair_motion<Lanes>(g, vec(b.v, i), vec(b.v, j), vec(b.w, i), vec(b.w, j));
+
+  ContactConstantsOf<Lanes> c;
+  const ContactConstants* pc[kLanes];
+  for (int l = 0; l < kLanes; ++l) pc[l] = &coefficients(b.material[i[l]], b.material[j[l]]);
+  c.youngs_star = lanes([&](int l) { return pc[l]->youngs_star; });
+  c.shear_star = lanes([&](int l) { return pc[l]->shear_star; });
+  c.beta = lanes([&](int l) { return pc[l]->beta; });
+  c.sliding_friction = lanes([&](int l) { return pc[l]->sliding_friction; });
+  c.rolling_friction = lanes([&](int l) { return pc[l]->rolling_friction; });
+  c.tangential_stiffness_ratio = lanes([&](int l) { return pc[l]->tangential_stiffness_ratio; });
+  c.sqrt_tangential_stiffness_ratio = lanes([&](int l) { return pc[l]->sqrt_tangential_stiffness_ratio; });
+  c.radius_star = lanes([&](int l) { return pairs.constants[k[l]].radius_star; });
+  c.mass_star = lanes([&](int l) { return pairs.constants[k[l]].mass_star; });
+  const BodyInertiaOf<Lanes> inertia{lanes([&](int l) { return b.inv_inertia[i[l]]; }),
+                                     lanes([&](int l) { return b.inv_inertia[j[l]]; })};
+
+  ContactHistoryOf<Lanes> history;
+  history.tangential_spring = vec(pairs.tangential_spring, k);
+  if constexpr (keeps_rolling_spring<Rolling>) history.rolling_spring = vec(pairs.rolling_spring, k);
+
+  const ContactForcesOf<Lanes> f =
+      evaluate_contact_laws<Lanes>(rolling, cohesion, clamp_normal_force, c, g, m, inertia, dt, history);
+
+  const Lanes ratio = g.overlap / (2.0 * lane_min(r1, r2));
+  double worst = 0;
+  const auto at = [](const Vec3<Lanes>& v, int l) { return Eigen::Vector3d(v.x[l], v.y[l], v.z[l]); };
+  for (int l = 0; l < count; ++l) {
+    const int kl = k[l];
+    pairs.tangential_spring[kl] = at(history.tangential_spring, l);
+    if constexpr (keeps_rolling_spring<Rolling>) pairs.rolling_spring[kl] = at(history.rolling_spring, l);
+    pairs.touching[kl] = 1;
+    auto& second = pairs.second_side[pairs.second_slot[kl]];
+    second.force_on_i = at(f.force_on_1, l);
+    second.torque_on_j = at(f.torque_on_2, l);
+    out.force_on_first[l] = second.force_on_i;
+    out.torque_on_first[l] = at(f.torque_on_1, l);
+    worst = std::max(worst, static_cast<double>(ratio[l]));
+  }
+  out.max_overlap_ratio = worst;
+}
+
+}  // namespace tumble
