@@ -47,16 +47,25 @@ TUMBLE_INLINE void evaluate_pair_batch(const Rolling& rolling, const Cohesion& c
   const ContactGeometryOf<Lanes> g = sphere_pair_geometry<Lanes>(vec(b.x, i), vec(b.x, j), r1, r2);
   const RelativeMotionOf<Lanes> m = sphere_pair_motion<Lanes>(g, vec(b.v, i), vec(b.v, j), vec(b.w, i), vec(b.w, j));
 
-  ContactConstantsOf<Lanes> c;
+  // The material-pair constants; one broadcast when every lane has the same pair (a bed of
+  // one material, or a batch of like pairs).
   const ContactConstants* pc[kLanes];
-  for (int l = 0; l < kLanes; ++l) pc[l] = &coefficients(b.material[i[l]], b.material[j[l]]);
-  c.youngs_star = lanes([&](int l) { return pc[l]->youngs_star; });
-  c.shear_star = lanes([&](int l) { return pc[l]->shear_star; });
-  c.beta = lanes([&](int l) { return pc[l]->beta; });
-  c.sliding_friction = lanes([&](int l) { return pc[l]->sliding_friction; });
-  c.rolling_friction = lanes([&](int l) { return pc[l]->rolling_friction; });
-  c.tangential_stiffness_ratio = lanes([&](int l) { return pc[l]->tangential_stiffness_ratio; });
-  c.sqrt_tangential_stiffness_ratio = lanes([&](int l) { return pc[l]->sqrt_tangential_stiffness_ratio; });
+  bool one_pair = true;
+  for (int l = 0; l < kLanes; ++l) {
+    pc[l] = &coefficients(b.material[i[l]], b.material[j[l]]);
+    one_pair &= pc[l] == pc[0];
+  }
+  const auto field = [&](double ContactConstants::*member) {
+    return one_pair ? Lanes(pc[0]->*member) : lanes([&](int l) { return pc[l]->*member; });
+  };
+  ContactConstantsOf<Lanes> c;
+  c.youngs_star = field(&ContactConstants::youngs_star);
+  c.shear_star = field(&ContactConstants::shear_star);
+  c.beta = field(&ContactConstants::beta);
+  c.sliding_friction = field(&ContactConstants::sliding_friction);
+  c.rolling_friction = field(&ContactConstants::rolling_friction);
+  c.tangential_stiffness_ratio = field(&ContactConstants::tangential_stiffness_ratio);
+  c.sqrt_tangential_stiffness_ratio = field(&ContactConstants::sqrt_tangential_stiffness_ratio);
   c.radius_star = lanes([&](int l) { return pairs.constants[k[l]].radius_star; });
   c.mass_star = lanes([&](int l) { return pairs.constants[k[l]].mass_star; });
   const BodyInertiaOf<Lanes> inertia{lanes([&](int l) { return b.inv_inertia[i[l]]; }),

@@ -10,8 +10,10 @@ namespace tumble::test {
 
 inline Material ca() { return {"CA", 1280, 2.8e6, 0.4, 1e6}; }
 inline Material steel() { return {"steel", 7800, 182e9, 0.3, 0}; }
+inline Material soft_ca() { return {"soft CA", 1280, 1.4e6, 0.4, 0.5e6}; }
 
-// Two materials: 0 = CA (beads), 1 = steel (walls).
+// Three materials: 0 = CA (beads), 1 = steel (walls), 2 = a softer CA for mixed beds (its
+// pairs with beads take bead_bead's values, with walls bead_wall's).
 // tweak, if given, changes the settings last (skin, bead order, ...).
 inline World make_world(double dt, PairProperties bead_bead, PairProperties bead_wall,
                         ContactModel model = {}, Eigen::Vector3d gravity = {0, -9.81, 0},
@@ -24,11 +26,14 @@ inline World make_world(double dt, PairProperties bead_bead, PairProperties bead
   s.model = model;
   s.finder.skin_m = 2e-4;
   if (tweak) tweak(s);
-  PairTable t(2);
+  PairTable t(3);
   t.set(0, 0, bead_bead);
   t.set(0, 1, bead_wall);
   t.set(1, 1, bead_wall);
-  return World(s, {ca(), steel()}, t);
+  t.set(0, 2, bead_bead);
+  t.set(2, 2, bead_bead);
+  t.set(1, 2, bead_wall);
+  return World(s, {ca(), steel(), soft_ca()}, t);
 }
 
 // A square plane at y = 0 of half-width h, split into two triangles along its diagonal.
@@ -82,7 +87,8 @@ inline BeadSpec bead(std::int64_t id, double radius, Eigen::Vector3d x, Eigen::V
 
 // A small rotating drum (r = 20 mm, 10 mm deep, 30 rpm) with a few hundred beads of about
 // 1 mm radius thrown in from a jittered lattice: a dense, colliding bed within 1000 steps.
-inline World drum_bed_world(unsigned seed, const std::function<void(WorldSettings&)>& tweak = {}) {
+// soft_every > 0: every soft_every-th bead is of the softer CA (material 2).
+inline World drum_bed_world(unsigned seed, const std::function<void(WorldSettings&)>& tweak = {}, int soft_every = 0) {
   World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, {0, -9.81, 0}, BeadPairMethod::CellGrid, tweak);
   w.add_wall({"shell", 1, true, WallShape::TriangleMesh}, cylinder_mesh(0.02, 0.01, 64));
   std::mt19937_64 rng(seed);
@@ -91,7 +97,12 @@ inline World drum_bed_world(unsigned seed, const std::function<void(WorldSetting
   for (double x = -0.016; x < 0.016; x += 2.05e-3)
     for (double y = -0.016; y < 0.004; y += 2.05e-3)
       for (double z = -0.0035; z < 0.004; z += 2.05e-3)
-        if (x * x + y * y < 0.017 * 0.017) w.add_bead(bead(id++, 1e-3 * (1 + 0.02 * u(rng)), {x, y, z}, {0.2 * u(rng), -0.3, 0.1 * u(rng)}));
+        if (x * x + y * y < 0.017 * 0.017) {
+          BeadSpec b = bead(id, 1e-3 * (1 + 0.02 * u(rng)), {x, y, z}, {0.2 * u(rng), -0.3, 0.1 * u(rng)});
+          if (soft_every > 0 && id % soft_every == 0) b.material = 2;
+          ++id;
+          w.add_bead(b);
+        }
   DrumMotion m;
   m.speed_rpm = 30;
   w.set_drum_motion(m);

@@ -19,8 +19,9 @@ void expect_same(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const char*
   for (int d = 0; d < 3; ++d) EXPECT_EQ(a[d], b[d]) << what << ", pair " << k << ", component " << d;
 }
 
-void check_force_stage(const RollingResistanceLaw& rolling) {
-  World w = drum_bed_world(3, [&](WorldSettings& s) { s.model.rolling = rolling; });
+// soft_every > 0 mixes in a second bead material, so that batches hold unlike pairs.
+void check_force_stage(const RollingResistanceLaw& rolling, int soft_every = 0) {
+  World w = drum_bed_world(3, [&](WorldSettings& s) { s.model.rolling = rolling; }, soft_every);
   for (int s = 0; s < 800; ++s) ASSERT_FALSE(w.step());
   // One more step, by stages, up to the force stage.
   w.integrate_positions();
@@ -31,26 +32,30 @@ void check_force_stage(const RollingResistanceLaw& rolling) {
   const BeadPairList& after = w.bead_pairs();
   const BeadState& b = w.beads();
 
-  // The bead-bead constants as the World derives them (make_world: CA, e = 0.5, mu_s = 0.3).
-  ContactConstants c;
-  c.youngs_star = effective_youngs(ca(), ca());
-  c.shear_star = effective_shear(ca(), ca());
-  c.beta = damping_beta(0.5);
-  c.sliding_friction = 0.3;
-  c.rolling_friction = 0.01;
-  c = with_stiffness_ratios(c);
+  // The bead-bead constants as the World derives them (make_world: e = 0.5, mu_s = 0.3).
+  const Material materials[] = {ca(), steel(), soft_ca()};
+  const auto constants_of = [&](int a, int b) {
+    ContactConstants c;
+    c.youngs_star = effective_youngs(materials[a], materials[b]);
+    c.shear_star = effective_shear(materials[a], materials[b]);
+    c.beta = damping_beta(0.5);
+    c.sliding_friction = 0.3;
+    c.rolling_friction = 0.01;
+    return with_stiffness_ratios(c);
+  };
   ContactModel model;
   model.rolling = rolling;
 
   std::vector<Eigen::Vector3d> first_sum(b.size(), Eigen::Vector3d::Zero()), first_torque(b.size(), Eigen::Vector3d::Zero());
-  std::size_t touching = 0, sliding = 0;
+  std::size_t touching = 0, sliding = 0, unlike = 0;
   for (std::size_t k = 0; k < after.size(); ++k) {
     if (!after.touching[k]) continue;
     ++touching;
     const auto [i, j] = after.pair[k];
     const ContactGeometry g = sphere_pair_geometry<double>(b.x[i], b.x[j], b.radius[i], b.radius[j]);
     const RelativeMotion m = sphere_pair_motion<double>(g, b.v[i], b.v[j], b.w[i], b.w[j]);
-    ContactConstants ck = c;
+    ContactConstants ck = constants_of(b.material[i], b.material[j]);
+    unlike += b.material[i] != b.material[j];
     ck.radius_star = after.constants[k].radius_star;
     ck.mass_star = after.constants[k].mass_star;
     ContactHistory h = before.history(k);
@@ -66,6 +71,7 @@ void check_force_stage(const RollingResistanceLaw& rolling) {
   }
   ASSERT_GT(touching, 100u);  // a colliding bed: full batches and a partial one per block
   EXPECT_GT(sliding, 0u);
+  if (soft_every > 0) EXPECT_GT(unlike, 20u);
   // The first-side sums, in pair order, of beads without wall candidates.
   const WallCandidateList& walls = w.wall_candidates();
   std::size_t summed = 0;
@@ -83,3 +89,7 @@ void check_force_stage(const RollingResistanceLaw& rolling) {
 TEST(BatchedForces, EveryPairGetsTheBitsOfOneContactAtATimeCdt) { check_force_stage(ConstantDirectionalTorque{}); }
 
 TEST(BatchedForces, EveryPairGetsTheBitsOfOneContactAtATimeEpsd) { check_force_stage(ElasticPlasticSpringDashpot{}); }
+
+TEST(BatchedForces, MixedMaterialsGatherEachLanesOwnPairConstants) {
+  check_force_stage(ConstantDirectionalTorque{}, 3);
+}
