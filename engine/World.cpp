@@ -77,6 +77,11 @@ void World::set_time_step(double dt_s) {
   settings_.time_step_s = dt_s;
 }
 
+void World::forget_wall_histories() {
+  for (auto& slots : walls_.slots)
+    for (auto& slot : slots) slot.history = ContactHistory{};
+}
+
 void World::set_drum_motion(const DrumMotion& motion) {
   motion_ = motion;
   for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, motion_.transform(time_));

@@ -107,6 +107,9 @@ class World {
   // The time step may change between steps (Simulation cuts it to keep contact_stability
   // below a limit); s, > 0. Each step stays a velocity-Verlet step of its own length.
   void set_time_step(double dt_s);
+  // Zeroes the history (tangential and rolling springs) of every bead-wall contact; the
+  // contacts stay, and build their springs anew from the next step.
+  void forget_wall_histories();
 
   // Reorders the beads in memory (bead order[k] becomes bead k; ids stay) and remaps every
   // contact and its history. The engine does this itself by grid cell (settings); public for

@@ -438,9 +438,10 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
   }
   {
     const Section r = top.sub("rotation");
-    r.allow_only({"speed_rpm", "ramp_s"});
+    r.allow_only({"speed_rpm", "ramp_s", "reset_wall_history"});
     scene.rotation.speed_rpm = r.number("speed_rpm", -1000, 1000, false, false, "rev/min");
     scene.rotation.ramp_s = r.number_or("ramp_s", 0, 0, 1e4, false, false, "s");
+    scene.rotation.reset_wall_history = r.boolean("reset_wall_history", false);
   }
   if (top.has("time_step")) {
     const Section t = top.sub("time_step");

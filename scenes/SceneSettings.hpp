@@ -70,6 +70,10 @@ struct SettlingSettings {
 struct RotationSettings {
   double speed_rpm = 3;   // rev/min, > 0 counter-clockwise seen from the front
   double ramp_s = 0;      // s
+  // Drop the bead-wall contact histories (tangential and rolling springs) once, when the
+  // rotation starts, as a LIGGGHTS deck does that re-creates its wall fixes at that moment
+  // (bench/peers/README.md, difference 3). Off: the settled bed keeps them.
+  bool reset_wall_history = false;
 };
 
 struct TimeStepSettings {

@@ -192,6 +192,7 @@ void Simulation::start_rotation() {
   m.ramp_time_s = scene_.rotation.ramp_s;
   m.start_time_s = world_->time();
   world_->set_drum_motion(m);
+  if (scene_.rotation.reset_wall_history) world_->forget_wall_histories();
   rotation_started_ = true;
   rotation_start_s_ = world_->time();
 }

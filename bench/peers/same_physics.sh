@@ -10,17 +10,20 @@
 #        [--contact 'MAP' --tag NAME]   (Tumble runs with `contact: {MAP}` added to the scene, e.g.
 #        'cdt_lever: effective_radius, cdt_normal_force: elastic, cdt_clamp: false' for LIGGGHTS's
 #        CDT; work and results go under the tag)
+#        [--rotation 'MAP' --tag NAME]  (keys added to Tumble's `rotation:` map, e.g.
+#        'reset_wall_history: true' to drop the wall histories at the start as LIGGGHTS does)
 # Runs use 1 core each; --jobs runs that many at once. Logs and results under
 # bench/peers/work/same/; the table also goes to bench/peers/results/same-physics-<date>.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-seeds=1,2,3; jobs=2; only=""; contact=""; tag=""
+seeds=1,2,3; jobs=2; only=""; contact=""; rotation=""; tag=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
     --contact) contact=$2; shift 2 ;;
+    --rotation) rotation=$2; shift 2 ;;
     --tag) tag=$2; shift 2 ;;
     -h|--help) sed -n 2,9p "$0"; exit 0 ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
@@ -28,7 +31,7 @@ while [ $# -gt 0 ]; do
 done
 tumble=build/app/tumble
 [ -x $tumble ] || { echo "build Tumble first (scripts/build.sh)" >&2; exit 2; }
-[ -z "$contact" ] || [ -n "$tag" ] || { echo "--contact needs a --tag" >&2; exit 2; }
+[ -z "$contact$rotation" ] || [ -n "$tag" ] || { echo "--contact and --rotation need a --tag" >&2; exit 2; }
 W=bench/peers/work/same${tag:+-$tag}; mkdir -p $W bench/peers/results
 cp $tumble $W/tumble; tumble=$W/tumble
 IFS=, read -ra S <<< "$seeds"
@@ -42,6 +45,7 @@ run_tumble() {  # seed
   sed -e "s/^seed: .*/seed: $1/" -e "s#include: ../scenes/#include: $PWD/scenes/#" bench/drum100.yaml > $W/scenes/drum100-s$1.yaml
   printf 'output: {snapshot_interval_s: 0.5, vtk: false, contacts: false}\n' >> $W/scenes/drum100-s$1.yaml
   [ -z "$contact" ] || printf 'contact: {%s}\n' "$contact" >> $W/scenes/drum100-s$1.yaml
+  [ -z "$rotation" ] || sed -i "s/^rotation: {\(.*\)}/rotation: {\1, $rotation}/" $W/scenes/drum100-s$1.yaml
   OMP_NUM_THREADS=1 $tumble run $W/scenes/drum100-s$1.yaml --threads 1 --out "$d" > $W/tumble-s$1.log 2>&1
   $tumble analyze --json "$d/snapshots/$(ls "$d/snapshots" | tail -1)" --out "$d/analysis" > $W/tumble-s$1.json
   $tumble analyze "$d" --out "$d/analysis-all" > /dev/null   # indices.csv: one row per snapshot

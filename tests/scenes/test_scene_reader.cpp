@@ -144,3 +144,11 @@ TEST(SceneReader, CdtVariantKeysReadAndAreRefusedForOtherLaws) {
   const InputError v = parse_error(scene_text(base, base + "contact: {cdt_lever: radius}\n"));
   EXPECT_EQ(v.key(), "contact.cdt_lever");
 }
+
+TEST(SceneReader, ResetWallHistoryIsABoolean) {
+  EXPECT_FALSE(parse_scene(scene_text(), "t.yaml", kScenes).rotation.reset_wall_history);
+  EXPECT_TRUE(parse_scene(scene_text("speed_rpm: 15", "speed_rpm: 15, reset_wall_history: true"), "t.yaml", kScenes)
+                  .rotation.reset_wall_history);
+  EXPECT_EQ(parse_error(scene_text("speed_rpm: 15", "speed_rpm: 15, reset_wall_history: maybe")).key(),
+            "rotation.reset_wall_history");
+}

@@ -106,3 +106,28 @@ TEST(Settling, GravityRampGrowsGravityThenRestoresIt) {
   ASSERT_FALSE(r.problem) << r.problem.message;
   EXPECT_DOUBLE_EQ(sim.world().settings().gravity_m_s2.y(), -9.81);
 }
+
+// rotation.reset_wall_history: the bead-wall springs of the settled bed are dropped once, when
+// the rotation starts (LIGGGHTS re-creating its wall fixes); the contacts themselves stay.
+TEST(Rotation, ResetWallHistoryDropsTheWallSpringsAtTheStart) {
+  const auto springs_at_start = [](bool reset, int* active) {
+    Scene s = read_scene(kScenes + "/quickstart.yaml");
+    s.rotation.reset_wall_history = reset;
+    Simulation sim(s);
+    for (int k = 0; k < 3000; ++k) EXPECT_FALSE(sim.settle_step().result.problem);
+    sim.start_rotation();
+    double sum = 0;
+    *active = 0;
+    for (const auto& slots : sim.world().wall_candidates().slots)
+      for (const auto& slot : slots) {
+        *active += slot.active;
+        sum += slot.history.tangential_spring.norm() + slot.history.rolling_spring.norm();
+      }
+    return sum;
+  };
+  int kept_active = 0, reset_active = 0;
+  EXPECT_GT(springs_at_start(false, &kept_active), 0.0);
+  EXPECT_EQ(springs_at_start(true, &reset_active), 0.0);
+  EXPECT_GT(reset_active, 100);
+  EXPECT_EQ(reset_active, kept_active);
+}
