@@ -328,8 +328,10 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
       }
     }
   }
-  std::sort(bead_pairs.begin(), bead_pairs.end());
-  std::sort(cand.begin(), cand.end());
+  // The grid's lists come out sorted (bead order, then partner order): then the O(n) checks
+  // replace a serial O(n log n) sort of every list build; the DBVT's pair cache is unordered.
+  if (!std::is_sorted(bead_pairs.begin(), bead_pairs.end())) std::sort(bead_pairs.begin(), bead_pairs.end());
+  if (!std::is_sorted(cand.begin(), cand.end())) std::sort(cand.begin(), cand.end());
 
   // Narrow the bead-wall candidates to those within the skin of the body's surface, and keep
   // the triangles within the skin. Each thread appends to its own buffer; the join below
