@@ -49,18 +49,42 @@ void BeadPairList::assign_touching(const std::vector<Touching>& contacts) {
 }
 
 void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::size_t beads) {
-  collect_touching(carried_);
+  // The old list moves to the spare buffers (new_pairs receives the old pairs), the new one
+  // takes its place.
   pair.swap(new_pairs);
-  const std::size_t m = pair.size();
-  tangential_spring.assign(m, Eigen::Vector3d::Zero());
-  rolling_spring.assign(keeps_rolling_spring ? m : 0, Eigen::Vector3d::Zero());
-  touching.assign(m, 0);
-  carry_over(carried_, pair, [&](const Touching& c, std::size_t b) {
-    set_history(b, c.history);
-    touching[b] = 1;
-  });
-  second_side.assign(m, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  const std::vector<std::pair<int, int>>& old_pair = new_pairs;
+  old_touching_.swap(touching);
+  old_tangential_spring_.swap(tangential_spring);
+  old_rolling_spring_.swap(rolling_spring);
+  const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pair.size());
   first_offsets(pair, beads, first_start);
+  tangential_spring.resize(m);
+  rolling_spring.resize(keeps_rolling_spring ? m : 0);
+  touching.resize(m);
+  second_side.resize(m);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t b = 0; b < m; ++b) {
+    tangential_spring[b].setZero();
+    if (keeps_rolling_spring) rolling_spring[b].setZero();
+    touching[b] = 0;
+    second_side[b] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  }
+  // Each touching contact of the old list finds its own slot among its first bead's new pairs
+  // (sorted), so the contacts carry over in parallel; a pair no longer a candidate is dropped.
+  const std::ptrdiff_t old_m = static_cast<std::ptrdiff_t>(old_pair.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < old_m; ++k) {
+    if (!old_touching_[k]) continue;
+    const std::size_t i = static_cast<std::size_t>(old_pair[k].first);
+    if (i >= beads) continue;
+    const auto begin = pair.begin() + first_start[i], end = pair.begin() + first_start[i + 1];
+    const auto at = std::lower_bound(begin, end, old_pair[k]);
+    if (at == end || *at != old_pair[k]) continue;
+    const std::size_t b = static_cast<std::size_t>(at - pair.begin());
+    tangential_spring[b] = old_tangential_spring_[k];
+    if (keeps_rolling_spring) rolling_spring[b] = old_rolling_spring_[k];
+    touching[b] = 1;
+  }
   second_start.assign(beads + 1, 0);
   for (const auto& p : pair) ++second_start[p.second + 1];
   for (std::size_t k = 0; k < beads; ++k) second_start[k + 1] += second_start[k];

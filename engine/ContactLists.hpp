@@ -24,8 +24,9 @@ struct PairConstants {
 // History is stored per candidate as struct of arrays: the tangential spring always, the
 // rolling spring only when the rolling law keeps one (keeps_rolling_spring; EPSD), so that
 // laws without it cost no memory. A candidate that is not touching holds a zero history, so a
-// rebuild carries only the touching ones over, through a reused buffer: a rebuild allocates
-// nothing once the lists have reached their size.
+// rebuild carries only the touching ones over, in parallel, each into its slot of the new
+// list; the old arrays stay as buffers, so a rebuild allocates nothing once the lists have
+// reached their size.
 struct BeadPairList {
   std::vector<std::pair<int, int>> pair;
   std::vector<PairConstants> constants;
@@ -72,8 +73,10 @@ struct BeadPairList {
   void collect_touching(std::vector<Touching>& out) const;
 
  private:
-  std::vector<Touching> carried_;  // touching contacts during a rebuild (reused)
-  std::vector<int> fill_;          // CSR fill cursors (reused)
+  // The list before a rebuild, kept as buffers so that a rebuild allocates nothing.
+  std::vector<std::uint8_t> old_touching_;
+  std::vector<Eigen::Vector3d> old_tangential_spring_, old_rolling_spring_;
+  std::vector<int> fill_;  // CSR fill cursors (reused)
 };
 
 // One remembered contact of a bead with a wall body.
