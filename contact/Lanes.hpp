@@ -120,7 +120,6 @@ TUMBLE_INLINE Vec3<Lanes> operator-(const Vec3<Lanes>& a) { return {-a.x, -a.y, 
 TUMBLE_INLINE Vec3<Lanes> operator*(const Vec3<Lanes>& a, const Lanes& s) { return {a.x * s, a.y * s, a.z * s}; }
 TUMBLE_INLINE Vec3<Lanes> operator*(const Lanes& s, const Vec3<Lanes>& a) { return {s * a.x, s * a.y, s * a.z}; }
 TUMBLE_INLINE Vec3<Lanes> operator/(const Vec3<Lanes>& a, const Lanes& s) { return {a.x / s, a.y / s, a.z / s}; }
-TUMBLE_INLINE Vec3<Lanes>& operator+=(Vec3<Lanes>& a, const Vec3<Lanes>& b) { return a = a + b; }
 TUMBLE_INLINE Lanes dot(const Vec3<Lanes>& a, const Vec3<Lanes>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 TUMBLE_INLINE Lanes squared_norm(const Vec3<Lanes>& a) { return dot(a, a); }
 TUMBLE_INLINE Vec3<Lanes> cross(const Vec3<Lanes>& a, const Vec3<Lanes>& b) {

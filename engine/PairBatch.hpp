@@ -3,7 +3,7 @@
 // kLanes pairs' state is gathered from the struct-of-arrays beads and the contact table into
 // lanes, the laws run once on all of them, and each lane's results are scattered back: its
 // history and second-side result into the contact table, its force and torque on the first
-// bead into the caller's arrays (which sums them per bead in pair order). A batch of fewer
+// bead into the caller's arrays (which the caller sums per bead in pair order). A batch of fewer
 // than kLanes pairs fills its spare lanes with its first pair and drops their results.
 //
 // Why: a contact is a chain of dependent square roots and divisions (distance, Hertz root,
@@ -18,19 +18,14 @@
 
 namespace tumble {
 
-struct PairBatchResult {
-  Eigen::Vector3d force_on_first[kLanes];   // N, on the pair's first bead
-  Eigen::Vector3d torque_on_first[kLanes];  // N m
-  double max_overlap_ratio = 0;             // largest overlap over the smaller diameter
-};
-
 // ks: count (1..kLanes) indices into the pair list, all touching. coefficients(a, b): the
-// material-pair constants.
+// material-pair constants. force_on_first, torque_on_first: count entries (N, N m) for the
+// pairs' first beads. Returns the largest overlap over the smaller diameter.
 template <class Rolling, class Cohesion, class Coefficients>
-TUMBLE_INLINE void evaluate_pair_batch(const Rolling& rolling, const Cohesion& cohesion, bool clamp_normal_force,
-                                       double dt, const BeadState& b, BeadPairList& pairs,
-                                       const Coefficients& coefficients, const int* ks, int count,
-                                       PairBatchResult& out) {
+TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion& cohesion, bool clamp_normal_force,
+                                         double dt, const BeadState& b, BeadPairList& pairs,
+                                         const Coefficients& coefficients, const int* ks, int count,
+                                         Eigen::Vector3d* force_on_first, Eigen::Vector3d* torque_on_first) {
   int k[kLanes], i[kLanes], j[kLanes];
   for (int l = 0; l < kLanes; ++l) {
     k[l] = ks[l < count ? l : 0];
@@ -89,11 +84,11 @@ TUMBLE_INLINE void evaluate_pair_batch(const Rolling& rolling, const Cohesion& c
     auto& second = pairs.second_side[pairs.second_slot[kl]];
     second.force_on_i = at(f.force_on_1, l);
     second.torque_on_j = at(f.torque_on_2, l);
-    out.force_on_first[l] = second.force_on_i;
-    out.torque_on_first[l] = at(f.torque_on_1, l);
+    force_on_first[l] = second.force_on_i;
+    torque_on_first[l] = at(f.torque_on_1, l);
     worst = std::max(worst, static_cast<double>(ratio[l]));
   }
-  out.max_overlap_ratio = worst;
+  return worst;
 }
 
 }  // namespace tumble

@@ -236,6 +236,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
   const double dt = settings_.time_step_s;
   auto& b = beads_;
   const bool clamp = settings_.model.clamp_normal_force;
+  const Eigen::Vector3d wall_spin(0, 0, drum_omega());
   double worst = 0;
   const std::size_t n = b.size();
   const auto coefficients_of = [this](int mat_a, int mat_b) -> const ContactConstants& {
@@ -278,16 +279,10 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
           second.torque_on_j.setZero();
         }
       }
-      PairBatchResult batch;
-      for (int q = 0; q < count; q += kLanes) {
-        const int lanes = std::min(kLanes, count - q);
-        evaluate_pair_batch(rolling, cohesion, clamp, dt, b, pairs_, coefficients_of, touching + q, lanes, batch);
-        for (int l = 0; l < lanes; ++l) {
-          scratch.force[q + l] = batch.force_on_first[l];
-          scratch.torque[q + l] = batch.torque_on_first[l];
-        }
-        worst = std::max(worst, batch.max_overlap_ratio);
-      }
+      for (int q = 0; q < count; q += kLanes)
+        worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, clamp, dt, b, pairs_, coefficients_of,
+                                                    touching + q, std::min(kLanes, count - q),
+                                                    scratch.force.data() + q, scratch.torque.data() + q));
       int q = 0;
       for (std::size_t i = i0; i < i1; ++i) {
         Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
@@ -295,7 +290,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
           f_i += scratch.force[q];
           t_i += scratch.torque[q];
         }
-        worst = std::max(worst, add_wall_contacts(rolling, cohesion, i, f_i, t_i));
+        worst = std::max(worst, add_wall_contacts(rolling, cohesion, wall_spin, i, f_i, t_i));
         b.force[i] = f_i;  // completed in accumulate_forces
         b.torque[i] = t_i;
       }
@@ -306,14 +301,14 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
 }
 
 template <class Rolling, class Cohesion>
-double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, std::size_t i,
-                                Eigen::Vector3d& f_i, Eigen::Vector3d& t_i) {
+double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, const Eigen::Vector3d& wall_spin,
+                                std::size_t i, Eigen::Vector3d& f_i, Eigen::Vector3d& t_i) {
   // Bead i's wall candidates, one contact at a time (a bead touches few walls), added to its
-  // force and torque; returns the largest overlap over the diameter.
+  // force and torque; returns the largest overlap over the diameter. wall_spin: the drum's
+  // angular velocity, rad/s (found once per step by the caller).
   const double dt = settings_.time_step_s;
   auto& b = beads_;
   const bool clamp = settings_.model.clamp_normal_force;
-  const Eigen::Vector3d wall_spin(0, 0, drum_omega());
   const double now = time_;
   double worst = 0;
   for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {

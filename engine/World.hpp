@@ -138,8 +138,8 @@ class World {
   template <class Rolling, class Cohesion>
   void update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion);
   template <class Rolling, class Cohesion>
-  double add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, std::size_t i, Eigen::Vector3d& f_i,
-                           Eigen::Vector3d& t_i);
+  double add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, const Eigen::Vector3d& wall_spin,
+                           std::size_t i, Eigen::Vector3d& f_i, Eigen::Vector3d& t_i);
   void remove_lost_beads(const std::vector<std::uint8_t>& keep);
 
   WorldSettings settings_;
