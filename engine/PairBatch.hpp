@@ -13,17 +13,20 @@
 #include "contact/SpherePair.hpp"
 #include "engine/BeadState.hpp"
 #include "engine/ContactLists.hpp"
+#include "engine/PackedPosition.hpp"
 
 #include <algorithm>
 
 namespace tumble {
 
+// packed: every bead's centre and radius (the force stage's copy of b.x and b.radius).
 // ks: count (1..kLanes) indices into the pair list, all touching. coefficients(a, b): the
 // material-pair constants. force_on_first, torque_on_first: count entries (N, N m) for the
 // pairs' first beads. Returns the largest overlap over the smaller diameter.
 template <class Rolling, class Cohesion, class Coefficients>
 TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion& cohesion, bool clamp_normal_force,
-                                         double dt, const BeadState& b, BeadPairList& pairs,
+                                         double dt, const BeadState& b, const PackedPosition* packed,
+                                         BeadPairList& pairs,
                                          const Coefficients& coefficients, const int* ks, int count,
                                          Eigen::Vector3d* force_on_first, Eigen::Vector3d* torque_on_first) {
   int k[kLanes], i[kLanes], j[kLanes];
@@ -37,9 +40,14 @@ TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion&
     return Vec3<Lanes>{lanes([&](int l) { return a[at[l]].x(); }), lanes([&](int l) { return a[at[l]].y(); }),
                        lanes([&](int l) { return a[at[l]].z(); })};
   };
-  const Lanes r1 = lanes([&](int l) { return b.radius[i[l]]; });
-  const Lanes r2 = lanes([&](int l) { return b.radius[j[l]]; });
-  const ContactGeometryOf<Lanes> g = sphere_pair_geometry<Lanes>(vec(b.x, i), vec(b.x, j), r1, r2);
+  // Centres and radii from the packed copy: one 32-byte record per bead.
+  const auto centre = [&](const int* at) {
+    return Vec3<Lanes>{lanes([&](int l) { return packed[at[l]].x; }), lanes([&](int l) { return packed[at[l]].y; }),
+                       lanes([&](int l) { return packed[at[l]].z; })};
+  };
+  const Lanes r1 = lanes([&](int l) { return packed[i[l]].radius; });
+  const Lanes r2 = lanes([&](int l) { return packed[j[l]].radius; });
+  const ContactGeometryOf<Lanes> g = sphere_pair_geometry<Lanes>(centre(i), centre(j), r1, r2);
   const RelativeMotionOf<Lanes> m = sphere_pair_motion<Lanes>(g, vec(b.v, i), vec(b.v, j), vec(b.w, i), vec(b.w, j));
 
   // The material-pair constants; one broadcast when every lane has the same pair (a bed of

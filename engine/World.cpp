@@ -249,13 +249,21 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   if (force_scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
     force_scratch_.resize(omp_get_max_threads());
+  packed_.resize(n);
 #pragma omp parallel reduction(max : worst)
   {
     ForceScratch& scratch = force_scratch_[omp_get_thread_num()];
+    PackedPosition* packed = packed_.data();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
+    // (the implicit barrier: every bead's record is written before any block reads a partner)
+    const std::pair<int, int>* pair = pairs_.pair.data();
+    const int* first_start = pairs_.first_start.data();
+    std::uint8_t* was_touching = pairs_.touching.data();
 #pragma omp for schedule(static)
     for (std::size_t block = 0; block < blocks; ++block) {
       const std::size_t i0 = block * kBlock, i1 = std::min(n, i0 + kBlock);
-      const int k0 = pairs_.first_start[i0], k1 = pairs_.first_start[i1];
+      const int k0 = first_start[i0], k1 = first_start[i1];
       const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
       if (scratch.touching.size() < room) {  // grows a few times, then never
         scratch.touching.resize(room + room / 4);
@@ -265,13 +273,12 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
       int* touching = scratch.touching.data();
       int count = 0;
       for (int k = k0; k < k1; ++k) {
-        const auto [i, j] = pairs_.pair[k];
-        const double sum_r = b.radius[i] + b.radius[j];
-        const bool touch = (b.x[i] - b.x[j]).squaredNorm() < sum_r * sum_r;
+        const bool touch = spheres_overlap(packed[pair[k].first], packed[pair[k].second]);
         touching[count] = k;
         count += touch;
-        if (!touch && pairs_.touching[k]) {  // the contact broke: its history and forces go
-          pairs_.touching[k] = 0;
+        // One compare (was touching, is not): branching on touch itself would mispredict often.
+        if (was_touching[k] > static_cast<std::uint8_t>(touch)) [[unlikely]] {  // the contact broke: its history and forces go
+          was_touching[k] = 0;
           pairs_.tangential_spring[k].setZero();
           if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k].setZero();
           auto& second = pairs_.second_side[pairs_.second_slot[k]];  // zeros: accumulate_forces sums every entry
@@ -280,7 +287,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
         }
       }
       for (int q = 0; q < count; q += kLanes)
-        worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, clamp, dt, b, pairs_, coefficients_of,
+        worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, clamp, dt, b, packed, pairs_, coefficients_of,
                                                     touching + q, std::min(kLanes, count - q),
                                                     scratch.force.data() + q, scratch.torque.data() + q));
       int q = 0;

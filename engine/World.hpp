@@ -17,6 +17,7 @@
 #include "engine/ContactLists.hpp"
 #include "engine/ContactStability.hpp"
 #include "engine/DrumMotion.hpp"
+#include "engine/PackedPosition.hpp"
 #include "engine/WorldSettings.hpp"
 #include "engine/WorldState.hpp"
 
@@ -175,6 +176,7 @@ class World {
     std::vector<Eigen::Vector3d> force, torque;
   };
   std::vector<ForceScratch> force_scratch_;
+  std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
 };
 
 }  // namespace tumble
