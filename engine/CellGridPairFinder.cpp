@@ -2,8 +2,11 @@
 
 #include <omp.h>
 
+#include "contact/Lanes.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace tumble {
 
@@ -38,6 +41,18 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
   cell_beads_.resize(n);
   for (int i = 0; i < n; ++i) cell_beads_[fill_[cell_of_[i]]++] = i;  // beads in increasing order per cell
 
+  // The beads' centres, radii and indices in cell order, as struct of arrays padded by kLanes
+  // (index -1: never a partner): the scan below reads each neighbour cell's beads as
+  // contiguous runs and tests kLanes partners per instruction.
+  const std::size_t padded = static_cast<std::size_t>(n) + kLanes;
+  for (auto* a : {&sx_, &sy_, &sz_, &sr_, &sid_}) a->resize(padded);
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < n; ++e) {
+    const int j = cell_beads_[e];
+    sx_[e] = x[j].x(), sy_[e] = x[j].y(), sz_[e] = x[j].z(), sr_[e] = radius[j], sid_[e] = j;
+  }
+  for (std::size_t e = n; e < padded; ++e) sx_[e] = sy_[e] = sz_[e] = sr_[e] = 0, sid_[e] = -1;
+
   owner_.assign(n, 0);
   count_.assign(n, 0);
   int threads = 1;
@@ -50,29 +65,39 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
     }
     auto& mine = thread_pairs_[omp_get_thread_num()];
     mine.clear();
+    Lanes lane_index;
+    for (int l = 0; l < kLanes; ++l) lane_index.v[l] = l;
+    const auto load = [](const std::vector<double>& a, int e) {
+      Lanes v;
+      std::memcpy(&v.v, a.data() + e, sizeof v.v);
+      return v;
+    };
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
       owner_[i] = omp_get_thread_num();
       const std::size_t first = mine.size();
       const int cx = coord(x[i], 0), cy = coord(x[i], 1), cz = coord(x[i], 2);
+      const Lanes xi(x[i].x()), yi(x[i].y()), zi(x[i].z()), ri_skin(radius[i] + skin), id_i(i);
       for (int dz = -1; dz <= 1; ++dz) {
         const int z = cz + dz;
         if (z < 0 || z >= dim[2]) continue;
         for (int dy = -1; dy <= 1; ++dy) {
           const int y = cy + dy;
           if (y < 0 || y >= dim[1]) continue;
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = cx + dx;
-            if (xx < 0 || xx >= dim[0]) continue;
-            const int c = (z * dim[1] + y) * dim[0] + xx;
-            // A cell's beads are in increasing order: walk down from the largest and stop at
-            // the first j <= i, so the pairs (j, i) found from bead j are not tested again.
-            for (int e = cell_start_[c + 1] - 1; e >= cell_start_[c]; --e) {
-              const int j = cell_beads_[e];
-              if (j <= i) break;
-              const double reach = radius[i] + radius[j] + skin;
-              if ((x[i] - x[j]).squaredNorm() < reach * reach) mine.emplace_back(i, j);
-            }
+          // The three cells in x of this row are contiguous in cell order: one run.
+          const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, dim[0] - 1);
+          const int row = (z * dim[1] + y) * dim[0];
+          const int e0 = cell_start_[row + x0], e1 = cell_start_[row + x1 + 1];
+          for (int e = e0; e < e1; e += kLanes) {
+            // Exactly the scalar test: (x_i - x_j).squaredNorm() < (r_i + r_j + skin)^2,
+            // Eigen's order x^2 + (y^2 + z^2); and j > i, within the run.
+            const Lanes dx = xi - load(sx_, e), dy2 = yi - load(sy_, e), dz2 = zi - load(sz_, e);
+            const Lanes reach = ri_skin + load(sr_, e);
+            const LaneMask hit = (dx * dx + (dy2 * dy2 + dz2 * dz2) < reach * reach) &&
+                                 (id_i < load(sid_, e)) && (lane_index < Lanes(static_cast<double>(e1 - e)));
+            if (!any(hit)) continue;
+            for (int l = 0; l < kLanes; ++l)
+              if (hit.bits[l]) mine.emplace_back(i, static_cast<int>(sid_[e + l]));
           }
         }
       }
@@ -80,7 +105,6 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
       count_[i] = static_cast<int>(mine.size() - first);
     }
   }
-  // Join in bead order (each thread's buffer holds its beads' pairs in bead order).
   std::vector<std::size_t>& cursor = cursor_;
   cursor.assign(threads, 0);
   std::size_t total = 0;

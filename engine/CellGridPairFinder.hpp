@@ -1,6 +1,7 @@
 #pragma once
 // A second bead-bead pair finder, for speed: a uniform cell grid (cell = largest diameter +
-// skin) built by counting sort, scanned over the 27 neighbour cells. It returns exactly the
+// skin) built by counting sort, scanned over the 27 neighbour cells (each row of three cells
+// as one contiguous run of a cell-ordered struct-of-arrays copy, kLanes partners at a time). It returns exactly the
 // pairs the Bullet broadphase path returns (i < j, gap below the skin, sorted), shown by
 // tests/engine/test_contact_set.cpp. Deterministic for any thread count.
 #include <Eigen/Core>
@@ -20,6 +21,7 @@ class CellGridPairFinder {
   std::vector<int> cell_start_;   // CSR over cells
   std::vector<int> cell_beads_;
   std::vector<int> fill_;
+  std::vector<double> sx_, sy_, sz_, sr_, sid_;  // cell order, padded: centre (m), radius (m), bead index
   std::vector<int> owner_, count_;
   std::vector<std::vector<std::pair<int, int>>> thread_pairs_;
   std::vector<std::size_t> cursor_;  // per thread, for the join
