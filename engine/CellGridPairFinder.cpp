@@ -22,12 +22,17 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
     hi = hi.cwiseMax(x[i]);
     r_max = std::max(r_max, radius[i]);
   }
-  const double cell = 2 * r_max + skin;
+  // Cells of the cutoff (largest diameter + skin) in y and z, and kSplit times finer in x: a
+  // row of neighbours is contiguous in cell order whatever its cells' width, so the finer x
+  // cells cut the row scanned from 3 cutoffs to 2 + 1/kSplit at no cost in runs.
+  constexpr int kSplit = 4;
+  const double cutoff = 2 * r_max + skin;
+  const double cell[3] = {cutoff / kSplit, cutoff, cutoff};
   int dim[3];
-  for (int k = 0; k < 3; ++k) dim[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo[k]) / cell)) + 1);
+  for (int k = 0; k < 3; ++k) dim[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo[k]) / cell[k])) + 1);
   const long long cells = static_cast<long long>(dim[0]) * dim[1] * dim[2];
   const auto coord = [&](const Eigen::Vector3d& p, int k) {
-    return std::min(dim[k] - 1, static_cast<int>((p[k] - lo[k]) / cell));
+    return std::min(dim[k] - 1, static_cast<int>((p[k] - lo[k]) / cell[k]));
   };
   cell_of_.resize(n);
   cell_start_.assign(static_cast<std::size_t>(cells) + 1, 0);
@@ -38,7 +43,7 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
   }
   for (long long c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  cell_beads_.resize(n);
+  cell_beads_.assign(static_cast<std::size_t>(n) + kLanes, -1);  // padded for the scan's last lanes
   for (int i = 0; i < n; ++i) cell_beads_[fill_[cell_of_[i]]++] = i;  // beads in increasing order per cell
 
   // The beads' centres, radii and indices in cell order, as struct of arrays padded by kLanes
@@ -62,9 +67,11 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
     {
       threads = omp_get_num_threads();
       if (static_cast<int>(thread_pairs_.size()) < threads) thread_pairs_.resize(threads);
+      if (static_cast<int>(thread_partners_.size()) < threads) thread_partners_.resize(threads);
     }
     auto& mine = thread_pairs_[omp_get_thread_num()];
     mine.clear();
+    std::vector<int>& partners = thread_partners_[omp_get_thread_num()];
     Lanes lane_index;
     for (int l = 0; l < kLanes; ++l) lane_index.v[l] = l;
     const auto load = [](const std::vector<double>& a, int e) {
@@ -77,31 +84,37 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
       owner_[i] = omp_get_thread_num();
       const std::size_t first = mine.size();
       const int cx = coord(x[i], 0), cy = coord(x[i], 1), cz = coord(x[i], 2);
-      const Lanes xi(x[i].x()), yi(x[i].y()), zi(x[i].z()), ri_skin(radius[i] + skin), id_i(i);
+      const Lanes xi(x[i].x()), yi(x[i].y()), zi(x[i].z()), ri(radius[i]), lane_skin(skin), id_i(i);
+      int found = 0;  // partners of i in partners[0, found)
       for (int dz = -1; dz <= 1; ++dz) {
         const int z = cz + dz;
         if (z < 0 || z >= dim[2]) continue;
         for (int dy = -1; dy <= 1; ++dy) {
           const int y = cy + dy;
           if (y < 0 || y >= dim[1]) continue;
-          // The three cells in x of this row are contiguous in cell order: one run.
-          const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, dim[0] - 1);
+          // The 2 kSplit + 1 cells in x of this row are contiguous in cell order: one run.
+          const int x0 = std::max(cx - kSplit, 0), x1 = std::min(cx + kSplit, dim[0] - 1);
           const int row = (z * dim[1] + y) * dim[0];
           const int e0 = cell_start_[row + x0], e1 = cell_start_[row + x1 + 1];
+          if (partners.size() < static_cast<std::size_t>(found + (e1 - e0) + kLanes))
+            partners.resize(2 * (found + (e1 - e0) + kLanes));
           for (int e = e0; e < e1; e += kLanes) {
             // Exactly the scalar test: (x_i - x_j).squaredNorm() < (r_i + r_j + skin)^2,
             // Eigen's order x^2 + (y^2 + z^2); and j > i, within the run.
             const Lanes dx = xi - load(sx_, e), dy2 = yi - load(sy_, e), dz2 = zi - load(sz_, e);
-            const Lanes reach = ri_skin + load(sr_, e);
+            const Lanes reach = (ri + load(sr_, e)) + lane_skin;
             const LaneMask hit = (dx * dx + (dy2 * dy2 + dz2 * dz2) < reach * reach) &&
                                  (id_i < load(sid_, e)) && (lane_index < Lanes(static_cast<double>(e1 - e)));
-            if (!any(hit)) continue;
-            for (int l = 0; l < kLanes; ++l)
-              if (hit.bits[l]) mine.emplace_back(i, static_cast<int>(sid_[e + l]));
+            // Branch-free compaction: a hit is rare and unpredictable.
+            for (int l = 0; l < kLanes; ++l) {
+              partners[found] = cell_beads_[e + l];
+              found += static_cast<int>(hit.bits[l] & 1);
+            }
           }
         }
       }
-      std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end());
+      std::sort(partners.begin(), partners.begin() + found);
+      for (int f = 0; f < found; ++f) mine.emplace_back(i, partners[f]);
       count_[i] = static_cast<int>(mine.size() - first);
     }
   }

@@ -1,7 +1,8 @@
 #pragma once
-// A second bead-bead pair finder, for speed: a uniform cell grid (cell = largest diameter +
-// skin) built by counting sort, scanned over the 27 neighbour cells (each row of three cells
-// as one contiguous run of a cell-ordered struct-of-arrays copy, kLanes partners at a time). It returns exactly the
+// A second bead-bead pair finder, for speed: a cell grid (cells of the cutoff = largest
+// diameter + skin in y and z, a quarter of it in x) built by counting sort, scanned over the
+// 3 x 3 neighbour rows (each row one contiguous run of a cell-ordered struct-of-arrays copy,
+// kLanes partners per test, hits compacted without branches). It returns exactly the
 // pairs the Bullet broadphase path returns (i < j, gap below the skin, sorted), shown by
 // tests/engine/test_contact_set.cpp. Deterministic for any thread count.
 #include <Eigen/Core>
@@ -24,6 +25,7 @@ class CellGridPairFinder {
   std::vector<double> sx_, sy_, sz_, sr_, sid_;  // cell order, padded: centre (m), radius (m), bead index
   std::vector<int> owner_, count_;
   std::vector<std::vector<std::pair<int, int>>> thread_pairs_;
+  std::vector<std::vector<int>> thread_partners_;  // per thread, one bead's partners before sorting
   std::vector<std::size_t> cursor_;  // per thread, for the join
   // Every buffer is reused: a call allocates only when the bed needs more than ever before.
 };
