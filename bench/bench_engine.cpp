@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   bool shuffle = false;
   int reorder = -1;
   double rayleigh_fraction = -1;
+  double skin_mm = -1;
   app.add_option("scene", scene_file)->required();
   app.add_option("--steps", steps, "rotating steps per measurement");
   app.add_option("--repeats", repeats, "measurements per thread count");
@@ -56,6 +57,8 @@ int main(int argc, char** argv) {
   app.add_option("--reorder", reorder, "override reorder_every_rebuilds (0 = never sort by cell)");
   app.add_option("--rayleigh-fraction", rayleigh_fraction, "override time_step.rayleigh_fraction (same step for every size)")
       ->check(CLI::Range(1e-3, 1.0));
+  app.add_option("--skin-mm", skin_mm, "override skin_mm, the Verlet skin (candidates only: same physics), mm")
+      ->check(CLI::Range(1e-3, 100.0));
   CLI11_PARSE(app, argc, argv);
 
   Scene scene = read_scene(scene_file);
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
   }
   if (reorder >= 0) scene.reorder_every_rebuilds = reorder;
   if (rayleigh_fraction > 0) scene.time_step.rayleigh_fraction = rayleigh_fraction;
+  if (skin_mm > 0) scene.skin_m = 1e-3 * skin_mm;
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scene, threads.back());
   const double rss_built = resident_mib(), peak_built = peak_mib();
