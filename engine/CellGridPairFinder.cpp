@@ -100,10 +100,10 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
             partners.resize(2 * (found + (e1 - e0) + kLanes));
           for (int e = e0; e < e1; e += kLanes) {
             // Exactly the scalar test: (x_i - x_j).squaredNorm() < (r_i + r_j + skin)^2,
-            // Eigen's order x^2 + (y^2 + z^2); and j > i, within the run.
+            // Eigen's order (x^2 + y^2) + z^2; and j > i, within the run.
             const Lanes dx = xi - load(sx_, e), dy2 = yi - load(sy_, e), dz2 = zi - load(sz_, e);
             const Lanes reach = (ri + load(sr_, e)) + lane_skin;
-            const LaneMask hit = (dx * dx + (dy2 * dy2 + dz2 * dz2) < reach * reach) &&
+            const LaneMask hit = ((dx * dx + dy2 * dy2) + dz2 * dz2 < reach * reach) &&
                                  (id_i < load(sid_, e)) && (lane_index < Lanes(static_cast<double>(e1 - e)));
             // Branch-free compaction: a hit is rare and unpredictable.
             for (int l = 0; l < kLanes; ++l) {

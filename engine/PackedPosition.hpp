@@ -13,11 +13,12 @@ struct alignas(32) PackedPosition {
 };
 
 // Whether beads a and b overlap, in exactly the operations of
-// (x_a - x_b).squaredNorm() < (r_a + r_b)^2 with Eigen's Vector3d (x^2 + (y^2 + z^2)).
+// (x_a - x_b).squaredNorm() < (r_a + r_b)^2 with Eigen's Vector3d ((x^2 + y^2) + z^2, in the
+// portable and the native build alike; tests/engine/test_packed_position.cpp).
 inline bool spheres_overlap(const PackedPosition& a, const PackedPosition& b) {
   const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
   const double sum_r = a.radius + b.radius;
-  return dx * dx + (dy * dy + dz * dz) < sum_r * sum_r;
+  return (dx * dx + dy * dy) + dz * dz < sum_r * sum_r;
 }
 
 }  // namespace tumble
