@@ -1,6 +1,8 @@
 #pragma once
 // Closest point on a triangle to a point, with the feature (face, edge, vertex) it lies on.
 // Ericson, Real-Time Collision Detection, 5.1.5 (Voronoi regions of a triangle).
+#include "contact/Lanes.hpp"  // TUMBLE_INLINE
+
 #include <Eigen/Core>
 
 namespace tumble {
@@ -12,8 +14,9 @@ struct ClosestPoint {
   TriangleFeature feature;
 };
 
-inline ClosestPoint closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                              const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+// Forced inline: a step runs it for every cached triangle of every wall candidate.
+TUMBLE_INLINE ClosestPoint closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                                     const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return {a, TriangleFeature::Vertex0};

@@ -327,9 +327,13 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
     bool any_hit = false;
     for (int h = 0; h < hits.count; ++h) any_hit |= hits.hit[h].overlap > 0;
     if (!any_hit && !walls_.touching[k]) continue;  // not touching, and no slot to clear
-    const auto old = walls_.slots[k];
+    // The active slots of the last step (an inactive slot is all default: only active ones
+    // are copied and, where no contact takes their place, reset).
     auto& slots = walls_.slots[k];
-    slots = {};
+    WallContactSlot old[WallCandidateList::kSlots];
+    int n_old = 0;
+    for (const auto& slot : slots)
+      if (slot.active) old[n_old++] = slot;
     ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
     c.radius_star = b.radius[i];
     c.mass_star = b.mass[i];
@@ -339,11 +343,12 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
       const WallHit& hit = hits.hit[h];
       WallContactSlot& slot = slots[used++];
       // The history follows the contact whose normal is closest to this one.
+      slot.history = ContactHistory{};
       double best = kSlotMatchCos;
-      for (const auto& o : old)
-        if (o.active && o.normal.dot(hit.normal) > best) {
-          best = o.normal.dot(hit.normal);
-          slot.history = o.history;
+      for (int o = 0; o < n_old; ++o)
+        if (old[o].normal.dot(hit.normal) > best) {
+          best = old[o].normal.dot(hit.normal);
+          slot.history = old[o].history;
         }
       slot.normal = hit.normal;
       slot.active = true;
@@ -362,6 +367,8 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
       t_i += f.torque_on_1;
       if (hit.overlap > worst * 2.0 * b.radius[i]) worst = hit.overlap / (2.0 * b.radius[i]);
     }
+    for (int u = used; u < WallCandidateList::kSlots; ++u)
+      if (slots[u].active) slots[u] = WallContactSlot{};
     walls_.touching[k] = used > 0;
     if (used > 0 && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
       b.first_wall_contact_s[i] = now;
