@@ -226,6 +226,26 @@ void World::update_contacts_and_forces() {
              settings_.model.rolling, settings_.model.cohesion);
 }
 
+void World::split_force_blocks(int threads, std::size_t block_size) {
+  // Work per block of beads: its candidate pairs, its wall candidates (a mesh query and the
+  // laws each, weighted 4) and its beads; the cut points split the running sum evenly.
+  const std::size_t n = beads_.size();
+  const std::size_t blocks = (n + block_size - 1) / block_size;
+  force_split_.assign(static_cast<std::size_t>(threads) + 1, blocks);
+  force_split_[0] = 0;
+  const auto work_before = [&](std::size_t block) {  // work of blocks [0, block)
+    const std::size_t i = std::min(n, block * block_size);
+    return static_cast<double>(pairs_.first_start[i]) + 4.0 * walls_.bead_start[i] + static_cast<double>(i);
+  };
+  const double total = work_before(blocks);
+  std::size_t block = 0;
+  for (int t = 1; t < threads; ++t) {
+    const double target = total * t / threads;
+    while (block < blocks && work_before(block + 1) <= target) ++block;
+    force_split_[t] = block;
+  }
+}
+
 template <class Rolling, class Cohesion>
 void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion) {
   // Each bead (static blocks of beads per thread) evaluates its own pairs (those where it is
@@ -246,7 +266,6 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
   // unpredictable, and a mispredicted branch per candidate costs more than the test), then
   // evaluated kLanes at a time (engine/PairBatch.hpp), then summed per bead in pair order.
   constexpr std::size_t kBlock = 64;
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
   if (force_scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
     force_scratch_.resize(omp_get_max_threads());
   packed_.resize(n);
@@ -254,14 +273,20 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
   {
     ForceScratch& scratch = force_scratch_[omp_get_thread_num()];
     PackedPosition* packed = packed_.data();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
-    // (the implicit barrier: every bead's record is written before any block reads a partner)
     const std::pair<int, int>* pair = pairs_.pair.data();
     const int* first_start = pairs_.first_start.data();
     std::uint8_t* was_touching = pairs_.touching.data();
+    // Each thread takes one contiguous run of blocks (its partners stay mostly its own, in
+    // cache), cut so that the runs carry equal work: the bottom of a bed has more contacts
+    // per bead than its flowing top, so equal numbers of beads leave one thread waiting.
+#pragma omp single nowait
+    split_force_blocks(omp_get_num_threads(), kBlock);
 #pragma omp for schedule(static)
-    for (std::size_t block = 0; block < blocks; ++block) {
+    for (std::size_t i = 0; i < n; ++i) packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
+    // (the implicit barrier: every bead's record, and the split, are written before any block
+    // reads them)
+    const int me = omp_get_thread_num();
+    for (std::size_t block = force_split_[me]; block < force_split_[me + 1]; ++block) {
       const std::size_t i0 = block * kBlock, i1 = std::min(n, i0 + kBlock);
       const int k0 = first_start[i0], k1 = first_start[i1];
       const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;

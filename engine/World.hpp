@@ -138,6 +138,7 @@ class World {
   void fill_pair_constants();
   template <class Rolling, class Cohesion>
   void update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion);
+  void split_force_blocks(int threads, std::size_t block_size);
   template <class Rolling, class Cohesion>
   double add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, const Eigen::Vector3d& wall_spin,
                            std::size_t i, Eigen::Vector3d& f_i, Eigen::Vector3d& t_i);
@@ -176,6 +177,7 @@ class World {
     std::vector<Eigen::Vector3d> force, torque;
   };
   std::vector<ForceScratch> force_scratch_;
+  std::vector<std::size_t> force_split_;  // per thread, its first block of the force stage (+ the end)
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
 };
 

@@ -39,6 +39,19 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalPositionsAfter1000Steps) {
   EXPECT_TRUE(same_bits(one.w, two.w));
 }
 
+// More threads than cores, and an odd count: the force stage cuts its blocks into as many
+// runs of equal work as there are threads, and the cut must not change a bit.
+TEST(Determinism, ThreeAndFiveThreadsGiveTheBitsOfOne) {
+  const BeadState one = run(1, 1000);
+  for (int threads : {3, 5}) {
+    const BeadState many = run(threads, 1000);
+    ASSERT_EQ(one.size(), many.size());
+    EXPECT_TRUE(same_bits(one.x, many.x)) << threads << " threads";
+    EXPECT_TRUE(same_bits(one.w, many.w)) << threads << " threads";
+  }
+  omp_set_num_threads(2);
+}
+
 TEST(Determinism, RestoredStateContinuesBitForBit) {
   omp_set_num_threads(2);
   const BeadState straight = run(2, 1000);
