@@ -3,10 +3,20 @@
 // (contact/Lanes.hpp): the normal from bead 2 to bead 1, the overlap, the arms from each
 // centre to the contact point (half the overlap taken from each) and the velocity of bead 1's
 // contact point relative to bead 2's. The engine's batched loop and the one-contact checks
-// share it, so both see the same bits.
+// share it, so both see the same bits. And the distance test that decides which pairs are
+// candidates and which touch.
 #include "contact/ContactGeometry.hpp"
 
 namespace tumble {
+
+// Whether two centres (difference dx, dy, dz, m) are closer than reach (m): the one distance
+// test of the candidate searches (reach: radii plus the skin) and of the force stage (reach: the
+// radii), for one pair (double) or kLanes pairs (Lanes). The sum is Eigen's squaredNorm's,
+// (dx^2 + dy^2) + dz^2, so every search decides alike (tests/engine/test_packed_position.cpp).
+template <class S>
+TUMBLE_INLINE MaskOf<S> spheres_within(S dx, S dy, S dz, S reach) {
+  return (dx * dx + dy * dy) + dz * dz < reach * reach;
+}
 
 template <class S>
 TUMBLE_INLINE ContactGeometryOf<S> sphere_pair_geometry(const VecOf<S>& x1, const VecOf<S>& x2, S radius1, S radius2) {

@@ -1,5 +1,6 @@
 #include "engine/BulletContactFinder.hpp"
 
+#include "contact/SpherePair.hpp"
 #include "contact/TriangleGeometry.hpp"
 #include "engine/FixedOrderTransform.hpp"
 
@@ -44,6 +45,7 @@ struct ProxyTag {
 struct Wall {
   WallShape shape;
   TriangleMesh mesh;                       // our own double copy (features, closest points)
+  std::vector<TrianglePrism> prisms;       // per triangle: its plane and edge planes
   std::vector<int> index_storage;          // for btTriangleIndexVertexArray
   std::vector<double> vertex_storage;
   std::unique_ptr<btTriangleIndexVertexArray> mesh_interface;
@@ -82,19 +84,37 @@ FeatureKey feature_key(TriangleFeature f, int tri, const std::array<int, 3>& v) 
   return {0, tri, -1};
 }
 
+// The closest point of a cached triangle, unless it is certainly out of reach: over the face it
+// is the projection on the plane, near an edge or vertex Ericson's (TriangleGeometry.hpp).
+// Returns false when out of reach; d2 is then a lower bound of the squared distance.
+TUMBLE_INLINE bool near_point(const TriangleMesh& mesh, const TrianglePrism& prism, int tri, const Eigen::Vector3d& p,
+                              double reach, ClosestPoint& cp, double& d2) {
+  const PrismSide side = prism_side(prism, p, reach);
+  switch (side.kind) {
+    case PrismSide::Kind::OutOfReach: d2 = side.bound2; return false;
+    case PrismSide::Kind::OverFace:
+      cp = {p - side.plane_distance * prism.normal, TriangleFeature::Face};
+      d2 = side.plane_distance * side.plane_distance;
+      return true;
+    case PrismSide::Kind::NearEdge: break;
+  }
+  const auto& t = mesh.triangles[tri];
+  cp = closest_point_on_triangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+  d2 = (p - cp.point).squaredNorm();
+  return true;
+}
+
 // Collects the triangles near a sphere centre (body frame). Small fixed buffer: a bead
 // touches few triangles (128 at the centre of a fan, all one vertex feature).
-class NearTriangles : public btTriangleCallback {
+class NearTriangles final : public btTriangleCallback {
  public:
-  NearTriangles(const TriangleMesh& mesh, const Eigen::Vector3d& p, double reach)
-      : mesh_(mesh), p_(p), reach2_(reach * reach) {}
+  NearTriangles(const TriangleMesh& mesh, const TrianglePrism* prisms, const Eigen::Vector3d& p, double reach)
+      : mesh_(mesh), prisms_(prisms), p_(p), reach_(reach), reach2_(reach * reach) {}
   void processTriangle(btVector3*, int, int tri) override {
-    const auto& t = mesh_.triangles[tri];
-    const ClosestPoint cp = closest_point_on_triangle(p_, mesh_.vertices[t[0]], mesh_.vertices[t[1]],
-                                                      mesh_.vertices[t[2]]);
-    const double d2 = (p_ - cp.point).squaredNorm();
-    if (d2 >= reach2_) return;
-    const FeatureKey key = feature_key(cp.feature, tri, t);
+    ClosestPoint cp;
+    double d2;
+    if (!near_point(mesh_, prisms_[tri], tri, p_, reach_, cp, d2) || d2 >= reach2_) return;
+    const FeatureKey key = feature_key(cp.feature, tri, mesh_.triangles[tri]);
     for (int k = 0; k < count; ++k)
       if (hits[k].key == key) return;  // the same edge or vertex seen from another triangle
     if (count < kCap) hits[count++] = {key, tri, cp.point, d2};
@@ -107,23 +127,24 @@ class NearTriangles : public btTriangleCallback {
 
  private:
   const TriangleMesh& mesh_;
+  const TrianglePrism* prisms_;
   Eigen::Vector3d p_;
-  double reach2_;
+  double reach_, reach2_;
 };
 
 // Collects the indices of the triangles within reach of a point (body frame) into a buffer.
-// Also records the smallest squared distance of any triangle the query visits.
-class NearTriangleList : public btTriangleCallback {
+// Also records a lower bound of the smallest squared distance of any triangle the query visits.
+class NearTriangleList final : public btTriangleCallback {
  public:
-  NearTriangleList(const TriangleMesh& mesh, const Eigen::Vector3d& p, double reach, std::vector<int>& out)
-      : mesh_(mesh), p_(p), reach2_(reach * reach), out_(out) {}
+  NearTriangleList(const TriangleMesh& mesh, const TrianglePrism* prisms, const Eigen::Vector3d& p, double reach,
+                   std::vector<int>& out)
+      : mesh_(mesh), prisms_(prisms), p_(p), reach_(reach), reach2_(reach * reach), out_(out) {}
   void processTriangle(btVector3*, int, int tri) override {
-    const auto& t = mesh_.triangles[tri];
-    const ClosestPoint cp = closest_point_on_triangle(p_, mesh_.vertices[t[0]], mesh_.vertices[t[1]],
-                                                      mesh_.vertices[t[2]]);
-    const double d2 = (p_ - cp.point).squaredNorm();
+    ClosestPoint cp;
+    double d2;
+    const bool within = near_point(mesh_, prisms_[tri], tri, p_, reach_, cp, d2);
     min_distance2 = std::min(min_distance2, d2);
-    if (d2 >= reach2_) return;
+    if (!within || d2 >= reach2_) return;
     out_.push_back(tri);
     ++added;
   }
@@ -132,8 +153,9 @@ class NearTriangleList : public btTriangleCallback {
 
  private:
   const TriangleMesh& mesh_;
+  const TrianglePrism* prisms_;
   Eigen::Vector3d p_;
-  double reach2_;
+  double reach_, reach2_;
   std::vector<int>& out_;
 };
 
@@ -219,6 +241,8 @@ int BulletContactFinder::add_wall(const TriangleMesh& mesh, WallShape shape) {
   auto w = std::make_unique<Wall>();
   w->shape = shape;
   w->mesh = mesh;
+  for (const auto& t : mesh.triangles)
+    w->prisms.push_back(triangle_prism(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
   for (const auto& v : mesh.vertices) w->reach = std::max(w->reach, v.norm());
   if (shape == WallShape::TriangleMesh) {
     for (const auto& t : mesh.triangles) w->index_storage.insert(w->index_storage.end(), t.begin(), t.end());
@@ -320,7 +344,8 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
         // The pair cache keeps stale pairs for a while: always test the true distance.
         const int i = std::min(a->index, b->index), j = std::max(a->index, b->index);
         const double reach = radius[i] + radius[j] + skin;
-        if ((x[i] - x[j]).squaredNorm() < reach * reach) bead_pairs.emplace_back(i, j);
+        const Eigen::Vector3d d = x[i] - x[j];
+        if (spheres_within(d.x(), d.y(), d.z(), reach)) bead_pairs.emplace_back(i, j);
       } else {
         const int bead = a->wall ? b->index : a->index;
         const int body = a->wall ? a->index : b->index;
@@ -376,7 +401,7 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
       }
       const Eigen::Vector3d p = transformed(w.world_to_body, x[bead]);
       const double look = reach + kLookAhead * skin;
-      NearTriangleList near(w.mesh, p, reach, mine);
+      NearTriangleList near(w.mesh, w.prisms.data(), p, reach, mine);
       const btVector3 e(look, look, look);
       static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
       // Nothing within the query box (an AABB of half-width look): at least look away.
@@ -461,7 +486,7 @@ void BulletContactFinder::mesh_contacts(int body, const Eigen::Vector3d& centre,
   out.count = 0;
   const Eigen::Vector3d p = transformed(w.world_to_body, centre);
   const double reach = radius + max_gap;
-  NearTriangles near(w.mesh, p, reach);
+  NearTriangles near(w.mesh, w.prisms.data(), p, reach);
   for_each(near);
   // De-duplicate features: an edge belonging to a triangle hit on its face, and a vertex
   // belonging to a face- or edge-hit, are the same contact seen from a neighbour.

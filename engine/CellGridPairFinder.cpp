@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include "contact/Lanes.hpp"
+#include "contact/SpherePair.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -46,17 +47,17 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
   cell_beads_.assign(static_cast<std::size_t>(n) + kLanes, -1);  // padded for the scan's last lanes
   for (int i = 0; i < n; ++i) cell_beads_[fill_[cell_of_[i]]++] = i;  // beads in increasing order per cell
 
-  // The beads' centres, radii and indices in cell order, as struct of arrays padded by kLanes
-  // (index -1: never a partner): the scan below reads each neighbour cell's beads as
-  // contiguous runs and tests kLanes partners per instruction.
+  // The beads' centres and radii in cell order, as struct of arrays padded by kLanes (their
+  // cell_beads_ entry is -1: never a partner): the scan below reads each neighbour cell's
+  // beads as contiguous runs and tests kLanes partners per instruction.
   const std::size_t padded = static_cast<std::size_t>(n) + kLanes;
-  for (auto* a : {&sx_, &sy_, &sz_, &sr_, &sid_}) a->resize(padded);
+  for (auto* a : {&sx_, &sy_, &sz_, &sr_}) a->resize(padded);
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < n; ++e) {
     const int j = cell_beads_[e];
-    sx_[e] = x[j].x(), sy_[e] = x[j].y(), sz_[e] = x[j].z(), sr_[e] = radius[j], sid_[e] = j;
+    sx_[e] = x[j].x(), sy_[e] = x[j].y(), sz_[e] = x[j].z(), sr_[e] = radius[j];
   }
-  for (std::size_t e = n; e < padded; ++e) sx_[e] = sy_[e] = sz_[e] = sr_[e] = 0, sid_[e] = -1;
+  for (std::size_t e = n; e < padded; ++e) sx_[e] = sy_[e] = sz_[e] = sr_[e] = 0;
 
   owner_.assign(n, 0);
   count_.assign(n, 0);
@@ -84,7 +85,7 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
       owner_[i] = omp_get_thread_num();
       const std::size_t first = mine.size();
       const int cx = coord(x[i], 0), cy = coord(x[i], 1), cz = coord(x[i], 2);
-      const Lanes xi(x[i].x()), yi(x[i].y()), zi(x[i].z()), ri(radius[i]), lane_skin(skin), id_i(i);
+      const Lanes xi(x[i].x()), yi(x[i].y()), zi(x[i].z()), ri(radius[i]), lane_skin(skin);
       int found = 0;  // partners of i in partners[0, found)
       for (int dz = -1; dz <= 1; ++dz) {
         const int z = cz + dz;
@@ -99,16 +100,15 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
           if (partners.size() < static_cast<std::size_t>(found + (e1 - e0) + kLanes))
             partners.resize(2 * (found + (e1 - e0) + kLanes));
           for (int e = e0; e < e1; e += kLanes) {
-            // Exactly the scalar test: (x_i - x_j).squaredNorm() < (r_i + r_j + skin)^2,
-            // Eigen's order (x^2 + y^2) + z^2; and j > i, within the run.
-            const Lanes dx = xi - load(sx_, e), dy2 = yi - load(sy_, e), dz2 = zi - load(sz_, e);
-            const Lanes reach = (ri + load(sr_, e)) + lane_skin;
-            const LaneMask hit = ((dx * dx + dy2 * dy2) + dz2 * dz2 < reach * reach) &&
-                                 (id_i < load(sid_, e)) && (lane_index < Lanes(static_cast<double>(e1 - e)));
+            // The one distance test (contact/SpherePair.hpp), within the run; and j > i.
+            const LaneMask hit = spheres_within(xi - load(sx_, e), yi - load(sy_, e), zi - load(sz_, e),
+                                                (ri + load(sr_, e)) + lane_skin) &&
+                                 (lane_index < Lanes(static_cast<double>(e1 - e)));
             // Branch-free compaction: a hit is rare and unpredictable.
             for (int l = 0; l < kLanes; ++l) {
-              partners[found] = cell_beads_[e + l];
-              found += static_cast<int>(hit.bits[l] & 1);
+              const int j = cell_beads_[e + l];
+              partners[found] = j;
+              found += static_cast<int>(hit.bits[l] & 1) & static_cast<int>(j > i);
             }
           }
         }

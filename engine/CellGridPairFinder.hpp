@@ -22,7 +22,7 @@ class CellGridPairFinder {
   std::vector<int> cell_start_;   // CSR over cells
   std::vector<int> cell_beads_;
   std::vector<int> fill_;
-  std::vector<double> sx_, sy_, sz_, sr_, sid_;  // cell order, padded: centre (m), radius (m), bead index
+  std::vector<double> sx_, sy_, sz_, sr_;  // cell order, padded: centre (m), radius (m)
   std::vector<int> owner_, count_;
   std::vector<std::vector<std::pair<int, int>>> thread_pairs_;
   std::vector<std::vector<int>> thread_partners_;  // per thread, one bead's partners before sorting

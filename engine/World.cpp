@@ -204,6 +204,7 @@ void World::adopt_found_lists() {
   pairs_.rebuild(scratch_pairs_, beads_.size());
   fill_pair_constants();
   walls_.rebuild(scratch_walls_, beads_.size());
+  force_split_threads_ = 0;  // the force stage cuts its thread runs anew for these lists
 }
 
 void World::fill_pair_constants() {
@@ -228,7 +229,8 @@ void World::update_contacts_and_forces() {
 
 void World::split_force_blocks(int threads, std::size_t block_size) {
   // Work per block of beads: its candidate pairs, its wall candidates (a mesh query and the
-  // laws each, weighted 4) and its beads; the cut points split the running sum evenly.
+  // laws each, weighted 4) and its beads; the cut points split the running sum evenly. Once
+  // per list build and team size (the work counts change only with the lists).
   const std::size_t n = beads_.size();
   const std::size_t blocks = (n + block_size - 1) / block_size;
   force_split_.assign(static_cast<std::size_t>(threads) + 1, blocks);
@@ -244,6 +246,7 @@ void World::split_force_blocks(int threads, std::size_t block_size) {
     while (block < blocks && work_before(block + 1) <= target) ++block;
     force_split_[t] = block;
   }
+  force_split_threads_ = threads;
 }
 
 template <class Rolling, class Cohesion>
@@ -280,7 +283,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
     // cache), cut so that the runs carry equal work: the bottom of a bed has more contacts
     // per bead than its flowing top, so equal numbers of beads leave one thread waiting.
 #pragma omp single nowait
-    split_force_blocks(omp_get_num_threads(), kBlock);
+    if (force_split_threads_ != omp_get_num_threads()) split_force_blocks(omp_get_num_threads(), kBlock);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
     // (the implicit barrier: every bead's record, and the split, are written before any block

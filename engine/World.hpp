@@ -177,7 +177,8 @@ class World {
     std::vector<Eigen::Vector3d> force, torque;
   };
   std::vector<ForceScratch> force_scratch_;
-  std::vector<std::size_t> force_split_;  // per thread, its first block of the force stage (+ the end)
+  std::vector<std::size_t> force_split_;  // per thread, its first block of the force stage (+ the end) ...
+  int force_split_threads_ = 0;           // ... for this team size and the present lists (0: none yet)
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
 };
 

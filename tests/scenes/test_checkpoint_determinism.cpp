@@ -25,9 +25,9 @@ namespace {
 // per compiler; the clang one is from the sanitized build (scripts/check-sanitized.sh, the
 // same test in build-check/tests/test_scenes).
 #if defined(__clang__)
-constexpr std::uint64_t kRecordedPositionHash = 0xa990b8cf80b54224ull;  // clang 14, -O1, ASan + UBSan
+constexpr std::uint64_t kRecordedPositionHash = 0xd38d46f445b335f4ull;  // clang 14, -O1, ASan + UBSan (face points by projection)
 #else
-constexpr std::uint64_t kRecordedPositionHash = 0x3330b11ae84ed8eeull;  // gcc 12, -O3: id order, cell sort, spring rotation by series
+constexpr std::uint64_t kRecordedPositionHash = 0xca7440e07e0fe114ull;  // gcc 12, -O3: face points by projection (prism test)
 #endif
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
