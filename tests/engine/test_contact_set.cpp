@@ -2,6 +2,7 @@
 #include "TestWorlds.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <random>
 #include <set>
@@ -151,4 +152,44 @@ TEST(ContactSet, RotatingConvexBaffleContactsEqualExactDistanceAtEveryStep) {
   }
   EXPECT_GT(touching, 300);  // beads did hit the plate
   EXPECT_GT(w.diagnostics().rebuilds, 5);
+}
+
+TEST(PairFinders, WallCandidatesAndTheirTrianglesDoNotDependOnTheThreadCount) {
+  // The wall candidates are narrowed by threads into their own buffers and joined in
+  // candidate order: the lists must not depend on how many threads split them. 3,000 beads
+  // against a shell, a box and a convex plate (GJK): about 9,000 candidates.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Eigen::Vector3d> x;
+  std::vector<double> r;
+  for (int i = 0; i < 3000; ++i) {
+    x.emplace_back(0.02 * u(rng), 0.02 * u(rng), 0.006 * u(rng));
+    r.push_back(1e-3 + 0.5e-3 * (0.5 + 0.5 * u(rng)));
+  }
+  TriangleMesh plate;
+  for (int k = 0; k < 8; ++k) plate.vertices.emplace_back(k & 1 ? 1e-3 : -1e-3, k & 2 ? 0.015 : -0.015, k & 4 ? 0.005 : -0.005);
+  plate.triangles = box_mesh(1).triangles;
+  const int threads_before = omp_get_max_threads();
+  std::vector<std::pair<int, int>> pairs[3];
+  WallCandidates walls[3];
+  const int threads[3] = {1, 2, 3};
+  for (int t = 0; t < 3; ++t) {
+    omp_set_num_threads(threads[t]);
+    ContactFinderSettings s;
+    s.bead_pairs = BeadPairMethod::CellGrid;
+    s.skin_m = 3e-4;
+    BulletContactFinder f(s);
+    f.add_wall(cylinder_mesh(0.021, 0.012, 64), WallShape::TriangleMesh);
+    f.add_wall(box_mesh(0.0065), WallShape::TriangleMesh);
+    f.add_wall(plate, WallShape::ConvexHull);
+    for (int rebuild = 0; rebuild < 2; ++rebuild) f.rebuild(x, r, pairs[t], walls[t]);  // the second uses the clearances
+  }
+  omp_set_num_threads(threads_before);
+  EXPECT_GT(walls[0].pair.size(), 1000u);
+  EXPECT_GT(walls[0].triangles.size(), 1000u);
+  for (int t = 1; t < 3; ++t) {
+    EXPECT_EQ(walls[t].pair, walls[0].pair) << threads[t] << " threads";
+    EXPECT_EQ(walls[t].triangles, walls[0].triangles) << threads[t] << " threads";
+    EXPECT_EQ(walls[t].triangle_start, walls[0].triangle_start) << threads[t] << " threads";
+  }
 }
