@@ -12,6 +12,24 @@ using namespace tumble::test;
 
 namespace {
 
+// 3,000 beads of 1 to 1.5 mm radius in a 40 x 40 x 12 mm box (they may overlap).
+void random_cloud(std::uint64_t seed, std::vector<Eigen::Vector3d>& x, std::vector<double>& r) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 3000; ++i) {
+    x.emplace_back(0.02 * u(rng), 0.02 * u(rng), 0.006 * u(rng));
+    r.push_back(1e-3 + 0.5e-3 * (0.5 + 0.5 * u(rng)));
+  }
+}
+
+// A box of half-sizes hx, hy, hz (m) about the origin: a baffle plate.
+TriangleMesh plate_mesh(double hx, double hy, double hz) {
+  TriangleMesh plate;
+  for (int k = 0; k < 8; ++k) plate.vertices.emplace_back(k & 1 ? hx : -hx, k & 2 ? hy : -hy, k & 4 ? hz : -hz);
+  plate.triangles = box_mesh(1).triangles;
+  return plate;
+}
+
 std::set<std::pair<int, int>> brute_force_pairs(const BeadState& b) {
   std::set<std::pair<int, int>> out;
   for (std::size_t i = 0; i < b.size(); ++i)
@@ -82,14 +100,9 @@ INSTANTIATE_TEST_SUITE_P(BothPairFinders, ContactSet,
                          ::testing::Values(BeadPairMethod::BulletBroadphase, BeadPairMethod::CellGrid));
 
 TEST(PairFinders, CellGridAndBulletBroadphaseGiveIdenticalCandidateLists) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1, 1);
   std::vector<Eigen::Vector3d> x;
   std::vector<double> r;
-  for (int i = 0; i < 3000; ++i) {
-    x.emplace_back(0.02 * u(rng), 0.02 * u(rng), 0.006 * u(rng));
-    r.push_back(1e-3 + 0.5e-3 * (0.5 + 0.5 * u(rng)));
-  }
+  random_cloud(11, x, r);
   std::vector<std::pair<int, int>> pairs[2];
   WallCandidates walls[2];
   const BeadPairMethod methods[2] = {BeadPairMethod::BulletBroadphase, BeadPairMethod::CellGrid};
@@ -114,9 +127,7 @@ TEST(ContactSet, RotatingConvexBaffleContactsEqualExactDistanceAtEveryStep) {
   // moving beads: the beads touching it at every step are exactly those whose centre is
   // within a radius of the plate (exact box distance in the plate's frame).
   const double hx = 1e-3, hy = 0.02, hz = 0.02;
-  TriangleMesh plate;
-  for (int k = 0; k < 8; ++k) plate.vertices.emplace_back(k & 1 ? hx : -hx, k & 2 ? hy : -hy, k & 4 ? hz : -hz);
-  plate.triangles = box_mesh(1).triangles;
+  const TriangleMesh plate = plate_mesh(hx, hy, hz);
   World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, Eigen::Vector3d::Zero());
   w.add_wall({"baffle", 1, false, WallShape::ConvexHull}, plate);
   DrumMotion motion;
@@ -158,17 +169,10 @@ TEST(PairFinders, WallCandidatesAndTheirTrianglesDoNotDependOnTheThreadCount) {
   // The wall candidates are narrowed by threads into their own buffers and joined in
   // candidate order: the lists must not depend on how many threads split them. 3,000 beads
   // against a shell, a box and a convex plate (GJK): about 9,000 candidates.
-  std::mt19937_64 rng(12);
-  std::uniform_real_distribution<double> u(-1, 1);
   std::vector<Eigen::Vector3d> x;
   std::vector<double> r;
-  for (int i = 0; i < 3000; ++i) {
-    x.emplace_back(0.02 * u(rng), 0.02 * u(rng), 0.006 * u(rng));
-    r.push_back(1e-3 + 0.5e-3 * (0.5 + 0.5 * u(rng)));
-  }
-  TriangleMesh plate;
-  for (int k = 0; k < 8; ++k) plate.vertices.emplace_back(k & 1 ? 1e-3 : -1e-3, k & 2 ? 0.015 : -0.015, k & 4 ? 0.005 : -0.005);
-  plate.triangles = box_mesh(1).triangles;
+  random_cloud(12, x, r);
+  const TriangleMesh plate = plate_mesh(1e-3, 0.015, 0.005);
   const int threads_before = omp_get_max_threads();
   std::vector<std::pair<int, int>> pairs[3];
   WallCandidates walls[3];
