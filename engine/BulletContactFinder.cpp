@@ -3,6 +3,7 @@
 #include "contact/SpherePair.hpp"
 #include "contact/TriangleGeometry.hpp"
 #include "engine/FixedOrderTransform.hpp"
+#include "engine/ThreadOrderJoin.hpp"
 
 #include <btBulletCollisionCommon.h>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
@@ -192,11 +193,14 @@ struct BulletContactFinder::Impl {
   double cos_merge = 1;
   // Rebuild scratch, reused (no allocation once warm).
   std::vector<std::pair<int, int>> wall_scratch;
-  std::vector<std::uint8_t> keep;
-  std::vector<int> count;
-  std::vector<int> owner;
-  std::vector<std::size_t> cursor;
-  std::vector<std::vector<int>> thread_tris;
+  // Per thread, the bead-wall candidates it kept, each one's end in its triangles.
+  struct WallPart {
+    std::vector<std::pair<int, int>> pair;
+    std::vector<int> triangle_end;
+    std::vector<int> triangles;
+  };
+  std::vector<WallPart> parts;
+  std::vector<std::size_t> pair_offset, triangle_offset;  // per thread, where its part starts
   CellGridPairFinder grid;
   struct Clearance {
     float distance = 0;  // m, a lower bound at rebuild number `rebuild`
@@ -295,21 +299,12 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
   bead_pairs.clear();
   auto& cand = m.wall_scratch;
   cand.clear();
-  if (m.settings.bead_pairs == BeadPairMethod::CellGrid) {
+  const bool grid = m.settings.bead_pairs == BeadPairMethod::CellGrid;
+  if (grid) {
     m.grid.find(x, radius, skin, bead_pairs);
-    // Bead-wall candidates: bead AABB (fattened by half the skin) against each wall's.
+    // Bead-wall candidates come from a box test in the narrowing loop below.
     m.wall_boxes.resize(m.walls.size());
     for (std::size_t b = 0; b < m.walls.size(); ++b) m.wall_aabb(*m.walls[b], m.wall_boxes[b].first, m.wall_boxes[b].second);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double e = radius[i] + half_skin;
-      for (std::size_t b = 0; b < m.walls.size(); ++b) {
-        const auto& [lo, hi] = m.wall_boxes[b];
-        if (x[i].x() + e < lo.x() || x[i].x() - e > hi.x() || x[i].y() + e < lo.y() || x[i].y() - e > hi.y() ||
-            x[i].z() + e < lo.z() || x[i].z() - e > hi.z())
-          continue;
-        cand.emplace_back(static_cast<int>(i), static_cast<int>(b));
-      }
-    }
   } else {
     if (m.bead_proxies.size() != n) {
       reset_beads();
@@ -352,81 +347,85 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
         cand.emplace_back(bead, body);
       }
     }
+    // The DBVT's pair cache is unordered (the grid's lists come out sorted).
+    std::sort(bead_pairs.begin(), bead_pairs.end());
+    std::sort(cand.begin(), cand.end());
   }
-  // The grid's lists come out sorted (bead order, then partner order): then the O(n) checks
-  // replace a serial O(n log n) sort of every list build; the DBVT's pair cache is unordered.
-  if (!std::is_sorted(bead_pairs.begin(), bead_pairs.end())) std::sort(bead_pairs.begin(), bead_pairs.end());
-  if (!std::is_sorted(cand.begin(), cand.end())) std::sort(cand.begin(), cand.end());
 
   // Narrow the bead-wall candidates to those within the skin of the body's surface, and keep
-  // the triangles within the skin. Each thread appends to its own buffer; the join below
-  // restores candidate order, so the result does not depend on the thread count.
-  const std::size_t nc = cand.size();
+  // the triangles within the skin. Each thread appends to its own buffers over a contiguous
+  // run of the candidates (beads, for the grid), and the buffers are joined in thread order,
+  // so the lists come out sorted by (bead, body) whatever the thread count.
   ++m.rebuild_count;
   if (m.clearance.size() != n * m.walls.size()) m.clearance.assign(n * m.walls.size(), Impl::Clearance{});
-  m.keep.assign(nc, 0);
-  m.count.assign(nc, 0);
-  m.owner.assign(nc, 0);
-  int threads = 1;
-#pragma omp parallel
-  {
-#pragma omp single
-    {
-      threads = omp_get_num_threads();
-      if (static_cast<int>(m.thread_tris.size()) < threads) m.thread_tris.resize(threads);
-    }
-    std::vector<int>& mine = m.thread_tris[omp_get_thread_num()];
-    mine.clear();
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < nc; ++k) {
-      const auto [bead, body] = cand[k];
-      const Wall& w = *m.walls[body];
-      m.owner[k] = omp_get_thread_num();
-      // Clearance: a lower bound of the distance from the bead's centre to this body, from an
-      // earlier query that looked further. Between two rebuilds bead and wall move less than
-      // a skin each (the rebuild rule), so it shrinks by 2 skins per rebuild; while it stays
-      // above the reach, nothing of the body can be within the skin and the query is skipped.
-      Impl::Clearance& clear = m.clearance[static_cast<std::size_t>(bead) * m.walls.size() + body];
-      const double reach = radius[bead] + skin;
-      if (clear.distance - 2 * skin * (m.rebuild_count - clear.rebuild) > reach) continue;
-      if (w.shape == WallShape::ConvexHull) {
-        WallHits hits;
-        const double look_gap = skin + kLookAhead * skin;
-        wall_contacts(body, x[bead], radius[bead], look_gap, hits);
-        const double centre_distance = hits.count > 0 ? radius[bead] - hits.hit[0].overlap : radius[bead] + look_gap;
-        clear.distance = static_cast<float>(0.999 * centre_distance);
-        clear.rebuild = m.rebuild_count;
-        m.keep[k] = hits.count > 0 && -hits.hit[0].overlap < skin;
-        continue;
-      }
+  // Keeps (bead, body) with its triangles appended to part.triangles, or drops it.
+  const auto narrow = [&](int bead, int body, Impl::WallPart& part) {
+    const Wall& w = *m.walls[body];
+    // Clearance: a lower bound of the distance from the bead's centre to this body, from an
+    // earlier query that looked further. Between two rebuilds bead and wall move less than
+    // a skin each (the rebuild rule), so it shrinks by 2 skins per rebuild; while it stays
+    // above the reach, nothing of the body can be within the skin and the query is skipped.
+    Impl::Clearance& clear = m.clearance[static_cast<std::size_t>(bead) * m.walls.size() + body];
+    const double reach = radius[bead] + skin;
+    if (clear.distance - 2 * skin * (m.rebuild_count - clear.rebuild) > reach) return;
+    bool keep = false;
+    if (w.shape == WallShape::ConvexHull) {
+      WallHits hits;
+      const double look_gap = skin + kLookAhead * skin;
+      wall_contacts(body, x[bead], radius[bead], look_gap, hits);
+      const double centre_distance = hits.count > 0 ? radius[bead] - hits.hit[0].overlap : radius[bead] + look_gap;
+      clear.distance = static_cast<float>(0.999 * centre_distance);
+      keep = hits.count > 0 && -hits.hit[0].overlap < skin;
+    } else {
       const Eigen::Vector3d p = transformed(w.world_to_body, x[bead]);
       const double look = reach + kLookAhead * skin;
-      NearTriangleList near(w.mesh, w.prisms.data(), p, reach, mine);
+      NearTriangleList near(w.mesh, w.prisms.data(), p, reach, part.triangles);
       const btVector3 e(look, look, look);
       static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
       // Nothing within the query box (an AABB of half-width look): at least look away.
       clear.distance = static_cast<float>(0.999 * std::min(look, std::sqrt(near.min_distance2)));
-      clear.rebuild = m.rebuild_count;
-      m.count[k] = near.added;
-      m.keep[k] = near.added > 0;
+      keep = near.added > 0;
     }
-  }
-  walls.pair.clear();
-  walls.triangle_start.assign(1, 0);
-  walls.triangles.clear();
-  // Join: walk the candidates in order, taking each one's triangles from the buffer of the
-  // thread that handled it (each buffer holds its candidates' triangles in candidate order).
-  m.cursor.assign(threads, 0);
-  auto& cursor = m.cursor;
-  for (std::size_t k = 0; k < nc; ++k) {
-    const int t = m.owner[k];
-    const std::vector<int>& buf = m.thread_tris[t];
-    if (m.keep[k]) {
-      walls.pair.push_back(cand[k]);
-      walls.triangles.insert(walls.triangles.end(), buf.begin() + cursor[t], buf.begin() + cursor[t] + m.count[k]);
-      walls.triangle_start.push_back(static_cast<int>(walls.triangles.size()));
+    clear.rebuild = m.rebuild_count;
+    if (!keep) return;
+    part.pair.emplace_back(bead, body);
+    part.triangle_end.push_back(static_cast<int>(part.triangles.size()));
+  };
+  const std::size_t bodies = m.walls.size();
+#pragma omp parallel
+  {
+#pragma omp single
+    if (static_cast<int>(m.parts.size()) < omp_get_num_threads()) m.parts.resize(omp_get_num_threads());
+    Impl::WallPart& part = m.parts[omp_get_thread_num()];
+    part.pair.clear();
+    part.triangle_end.clear();
+    part.triangles.clear();
+    if (grid) {
+      // Candidates: the bead's box (fattened by half the skin) against each wall body's.
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        const double e = radius[i] + half_skin;
+        for (std::size_t b = 0; b < bodies; ++b) {
+          const auto& [lo, hi] = m.wall_boxes[b];
+          if (x[i].x() + e < lo.x() || x[i].x() - e > hi.x() || x[i].y() + e < lo.y() || x[i].y() - e > hi.y() ||
+              x[i].z() + e < lo.z() || x[i].z() - e > hi.z())
+            continue;
+          narrow(static_cast<int>(i), static_cast<int>(b), part);
+        }
+      }
+    } else {
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < cand.size(); ++k) narrow(cand[k].first, cand[k].second, part);
     }
-    cursor[t] += m.count[k];
+    join_in_thread_order([&](int t) -> const auto& { return m.parts[t].pair; }, walls.pair, m.pair_offset);
+    join_in_thread_order([&](int t) -> const auto& { return m.parts[t].triangles; }, walls.triangles, m.triangle_offset);
+    // triangle_start[1..] from each thread's ends, shifted by where its triangles start.
+#pragma omp single
+    walls.triangle_start.assign(walls.pair.size() + 1, 0);
+    const int t = omp_get_thread_num();
+    const int shift = static_cast<int>(m.triangle_offset[t]);
+    for (std::size_t k = 0; k < part.triangle_end.size(); ++k)
+      walls.triangle_start[m.pair_offset[t] + k + 1] = part.triangle_end[k] + shift;
   }
 }
 

@@ -4,6 +4,8 @@
 
 #include "contact/Lanes.hpp"
 #include "contact/SpherePair.hpp"
+#include "engine/CountingSort.hpp"
+#include "engine/ThreadOrderJoin.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,16 +38,15 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
     return std::min(dim[k] - 1, static_cast<int>((p[k] - lo[k]) / cell[k]));
   };
   cell_of_.resize(n);
-  cell_start_.assign(static_cast<std::size_t>(cells) + 1, 0);
-  for (int i = 0; i < n; ++i) {
-    const int c = (coord(x[i], 2) * dim[1] + coord(x[i], 1)) * dim[0] + coord(x[i], 0);
-    cell_of_[i] = c;
-    ++cell_start_[c + 1];
-  }
-  for (long long c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) cell_of_[i] = (coord(x[i], 2) * dim[1] + coord(x[i], 1)) * dim[0] + coord(x[i], 0);
+  // Beads in increasing order per cell (a stable sort).
+  counting_sort(
+      static_cast<std::size_t>(n), static_cast<std::size_t>(cells), [&](std::ptrdiff_t i) { return cell_of_[i]; },
+      cell_start_, slot_, sort_scratch_);
   cell_beads_.assign(static_cast<std::size_t>(n) + kLanes, -1);  // padded for the scan's last lanes
-  for (int i = 0; i < n; ++i) cell_beads_[fill_[cell_of_[i]]++] = i;  // beads in increasing order per cell
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) cell_beads_[slot_[i]] = i;
 
   // The beads' centres and radii in cell order, as struct of arrays padded by kLanes (their
   // cell_beads_ entry is -1: never a partner): the scan below reads each neighbour cell's
@@ -59,14 +60,11 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
   }
   for (std::size_t e = n; e < padded; ++e) sx_[e] = sy_[e] = sz_[e] = sr_[e] = 0;
 
-  owner_.assign(n, 0);
-  count_.assign(n, 0);
-  int threads = 1;
 #pragma omp parallel
   {
 #pragma omp single
     {
-      threads = omp_get_num_threads();
+      const int threads = omp_get_num_threads();
       if (static_cast<int>(thread_pairs_.size()) < threads) thread_pairs_.resize(threads);
       if (static_cast<int>(thread_partners_.size()) < threads) thread_partners_.resize(threads);
     }
@@ -82,8 +80,6 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
     };
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
-      owner_[i] = omp_get_thread_num();
-      const std::size_t first = mine.size();
       const int cx = coord(x[i], 0), cy = coord(x[i], 1), cz = coord(x[i], 2);
       const Lanes xi(x[i].x()), yi(x[i].y()), zi(x[i].z()), ri(radius[i]), lane_skin(skin);
       int found = 0;  // partners of i in partners[0, found)
@@ -115,19 +111,8 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
       }
       std::sort(partners.begin(), partners.begin() + found);
       for (int f = 0; f < found; ++f) mine.emplace_back(i, partners[f]);
-      count_[i] = static_cast<int>(mine.size() - first);
     }
-  }
-  std::vector<std::size_t>& cursor = cursor_;
-  cursor.assign(threads, 0);
-  std::size_t total = 0;
-  for (int i = 0; i < n; ++i) total += count_[i];
-  pairs.reserve(total);
-  for (int i = 0; i < n; ++i) {
-    const auto& buf = thread_pairs_[owner_[i]];
-    pairs.insert(pairs.end(), buf.begin() + static_cast<std::ptrdiff_t>(cursor[owner_[i]]),
-                 buf.begin() + static_cast<std::ptrdiff_t>(cursor[owner_[i]] + count_[i]));
-    cursor[owner_[i]] += count_[i];
+    join_in_thread_order([&](int t) -> const auto& { return thread_pairs_[t]; }, pairs, join_offset_);
   }
 }
 

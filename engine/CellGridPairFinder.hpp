@@ -21,12 +21,11 @@ class CellGridPairFinder {
   std::vector<int> cell_of_;      // per bead
   std::vector<int> cell_start_;   // CSR over cells
   std::vector<int> cell_beads_;
-  std::vector<int> fill_;
+  std::vector<int> slot_, sort_scratch_;  // the counting sort's slot per bead and its scratch
   std::vector<double> sx_, sy_, sz_, sr_;  // cell order, padded: centre (m), radius (m)
-  std::vector<int> owner_, count_;
   std::vector<std::vector<std::pair<int, int>>> thread_pairs_;
   std::vector<std::vector<int>> thread_partners_;  // per thread, one bead's partners before sorting
-  std::vector<std::size_t> cursor_;  // per thread, for the join
+  std::vector<std::size_t> join_offset_;  // per thread, where its pairs start in the list
   // Every buffer is reused: a call allocates only when the bed needs more than ever before.
 };
 

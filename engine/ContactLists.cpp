@@ -1,5 +1,7 @@
 #include "engine/ContactLists.hpp"
 
+#include "engine/CountingSort.hpp"
+
 #include <algorithm>
 
 namespace tumble {
@@ -17,12 +19,20 @@ void carry_over(const std::vector<Carried>& carried, const std::vector<Key>& key
   }
 }
 
-// CSR offsets of a (first, second)-sorted pair list over its first members.
+// CSR offsets of a (first, second)-sorted pair list over its first members: start[i] is the
+// first entry whose first member is at least i. Each entry fills the offsets of the beads after
+// its predecessor's first member up to its own, so the entries run in parallel.
 template <class PairVector>
 void first_offsets(const PairVector& pair, std::size_t beads, std::vector<int>& start) {
-  start.assign(beads + 1, 0);
-  for (const auto& p : pair) ++start[p.first + 1];
-  for (std::size_t k = 0; k < beads; ++k) start[k + 1] += start[k];
+  start.resize(beads + 1);
+  const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pair.size());
+  const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(beads);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k <= m; ++k) {
+    const std::ptrdiff_t before = k == 0 ? -1 : pair[k - 1].first;
+    const std::ptrdiff_t own = k == m ? end : pair[k].first;
+    for (std::ptrdiff_t i = before + 1; i <= own; ++i) start[i] = static_cast<int>(k);
+  }
 }
 
 }  // namespace
@@ -85,12 +95,9 @@ void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::siz
     if (keeps_rolling_spring) rolling_spring[b] = old_rolling_spring_[k];
     touching[b] = 1;
   }
-  second_start.assign(beads + 1, 0);
-  for (const auto& p : pair) ++second_start[p.second + 1];
-  for (std::size_t k = 0; k < beads; ++k) second_start[k + 1] += second_start[k];
-  second_slot.resize(m);
-  fill_.assign(second_start.begin(), second_start.end() - 1);
-  for (std::size_t k = 0; k < m; ++k) second_slot[k] = fill_[pair[k].second]++;
+  // The second sides' order: the pairs sorted by second bead, stable in pair index.
+  counting_sort(
+      pair.size(), beads, [&](std::ptrdiff_t k) { return pair[k].second; }, second_start, second_slot, thread_fill_);
 }
 
 void WallCandidateList::collect_touching(std::vector<Touching>& out) const {

@@ -76,7 +76,7 @@ struct BeadPairList {
   // The list before a rebuild, kept as buffers so that a rebuild allocates nothing.
   std::vector<std::uint8_t> old_touching_;
   std::vector<Eigen::Vector3d> old_tangential_spring_, old_rolling_spring_;
-  std::vector<int> fill_;  // CSR fill cursors (reused)
+  std::vector<int> thread_fill_;  // counting-sort scratch, per thread and bead (reused)
 };
 
 // One remembered contact of a bead with a wall body.
