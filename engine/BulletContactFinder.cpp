@@ -85,36 +85,18 @@ FeatureKey feature_key(TriangleFeature f, int tri, const std::array<int, 3>& v) 
   return {0, tri, -1};
 }
 
-// The closest point of a cached triangle, unless it is certainly out of reach: over the face it
-// is the projection on the plane, near an edge or vertex Ericson's (TriangleGeometry.hpp).
-// Returns false when out of reach; d2 is then a lower bound of the squared distance.
-TUMBLE_INLINE bool near_point(const TriangleMesh& mesh, const TrianglePrism& prism, int tri, const Eigen::Vector3d& p,
-                              double reach, ClosestPoint& cp, double& d2) {
-  const PrismSide side = prism_side(prism, p, reach);
-  switch (side.kind) {
-    case PrismSide::Kind::OutOfReach: d2 = side.bound2; return false;
-    case PrismSide::Kind::OverFace:
-      cp = {p - side.plane_distance * prism.normal, TriangleFeature::Face};
-      d2 = side.plane_distance * side.plane_distance;
-      return true;
-    case PrismSide::Kind::NearEdge: break;
-  }
-  const auto& t = mesh.triangles[tri];
-  cp = closest_point_on_triangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-  d2 = (p - cp.point).squaredNorm();
-  return true;
-}
-
 // Collects the triangles near a sphere centre (body frame). Small fixed buffer: a bead
 // touches few triangles (128 at the centre of a fan, all one vertex feature).
 class NearTriangles final : public btTriangleCallback {
  public:
   NearTriangles(const TriangleMesh& mesh, const TrianglePrism* prisms, const Eigen::Vector3d& p, double reach)
-      : mesh_(mesh), prisms_(prisms), p_(p), reach_(reach), reach2_(reach * reach) {}
+      : mesh_(mesh), prisms_(prisms), p_(p), reach_(reach) {}
   void processTriangle(btVector3*, int, int tri) override {
     ClosestPoint cp;
     double d2;
-    if (!near_point(mesh_, prisms_[tri], tri, p_, reach_, cp, d2) || d2 >= reach2_) return;
+    if (!near_point(prisms_[tri], mesh_.vertices.data(), mesh_.triangles[tri], p_, reach_, cp, d2) ||
+        d2 >= reach_ * reach_)
+      return;
     const FeatureKey key = feature_key(cp.feature, tri, mesh_.triangles[tri]);
     for (int k = 0; k < count; ++k)
       if (hits[k].key == key) return;  // the same edge or vertex seen from another triangle
@@ -130,7 +112,7 @@ class NearTriangles final : public btTriangleCallback {
   const TriangleMesh& mesh_;
   const TrianglePrism* prisms_;
   Eigen::Vector3d p_;
-  double reach_, reach2_;
+  double reach_;
 };
 
 // Collects the indices of the triangles within reach of a point (body frame) into a buffer.
@@ -139,13 +121,13 @@ class NearTriangleList final : public btTriangleCallback {
  public:
   NearTriangleList(const TriangleMesh& mesh, const TrianglePrism* prisms, const Eigen::Vector3d& p, double reach,
                    std::vector<int>& out)
-      : mesh_(mesh), prisms_(prisms), p_(p), reach_(reach), reach2_(reach * reach), out_(out) {}
+      : mesh_(mesh), prisms_(prisms), p_(p), reach_(reach), out_(out) {}
   void processTriangle(btVector3*, int, int tri) override {
     ClosestPoint cp;
     double d2;
-    const bool within = near_point(mesh_, prisms_[tri], tri, p_, reach_, cp, d2);
+    const bool within = near_point(prisms_[tri], mesh_.vertices.data(), mesh_.triangles[tri], p_, reach_, cp, d2);
     min_distance2 = std::min(min_distance2, d2);
-    if (!within || d2 >= reach2_) return;
+    if (!within || d2 >= reach_ * reach_) return;
     out_.push_back(tri);
     ++added;
   }
@@ -156,7 +138,7 @@ class NearTriangleList final : public btTriangleCallback {
   const TriangleMesh& mesh_;
   const TrianglePrism* prisms_;
   Eigen::Vector3d p_;
-  double reach_, reach2_;
+  double reach_;
   std::vector<int>& out_;
 };
 
