@@ -1,5 +1,6 @@
 #include "engine/BulletContactFinder.hpp"
 
+#include "contact/ConvexHull.hpp"
 #include "contact/SpherePair.hpp"
 #include "contact/TriangleGeometry.hpp"
 #include "engine/FixedOrderTransform.hpp"
@@ -56,6 +57,7 @@ struct Wall {
   Eigen::Isometry3d body_to_world = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_to_body = Eigen::Isometry3d::Identity();
   double reach = 0;
+  bool exact_hull = false;  // a closed convex hull, its prisms oriented outwards
 };
 
 // Feature key of a closest point: a face (triangle), an edge (two vertex ids) or a vertex.
@@ -162,6 +164,32 @@ struct GjkResult : public btDiscreteCollisionDetectorInterface::Result {
   bool has = false;
 };
 
+// Bullet's GJK (EPA when the centre is inside) for a sphere at p (body frame) and a convex hull
+// of margin 0: one contact when the gap is below max_gap.
+void gjk_contact(const Wall& w, const Eigen::Vector3d& p, double radius, double max_gap, WallHits& out) {
+  out.count = 0;
+  const double reach = radius + max_gap;
+  btSphereShape sphere(radius);
+  btVoronoiSimplexSolver simplex;
+  btGjkEpaPenetrationDepthSolver epa;
+  const auto* hull = static_cast<const btConvexShape*>(w.shape_bt.get());
+  btGjkPairDetector gjk(&sphere, hull, &simplex, &epa);
+  btDiscreteCollisionDetectorInterface::ClosestPointInput input;
+  input.m_transformA.setIdentity();
+  input.m_transformA.setOrigin(bt(p));
+  input.m_transformB.setIdentity();
+  input.m_maximumDistanceSquared = reach * reach * 4;
+  GjkResult result;
+  gjk.getClosestPoints(input, result, nullptr);
+  if (!result.has || result.distance >= max_gap) return;
+  Eigen::Vector3d normal = eig(result.normal);
+  const double len = normal.norm();
+  if (!(len > 0)) return;
+  normal /= len;
+  out.hit[0] = {rotated(w.body_to_world.linear(), normal), transformed(w.body_to_world, eig(result.point)), -result.distance};
+  out.count = 1;
+}
+
 }  // namespace
 
 struct BulletContactFinder::Impl {
@@ -230,6 +258,8 @@ int BulletContactFinder::add_wall(const TriangleMesh& mesh, WallShape shape) {
   for (const auto& t : mesh.triangles)
     w->prisms.push_back(triangle_prism(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
   for (const auto& v : mesh.vertices) w->reach = std::max(w->reach, v.norm());
+  if (shape == WallShape::ConvexHull && impl_->settings.exact_hulls)
+    w->exact_hull = orient_closed_convex(w->mesh.vertices, w->mesh.triangles, w->prisms);
   if (shape == WallShape::TriangleMesh) {
     for (const auto& t : mesh.triangles) w->index_storage.insert(w->index_storage.end(), t.begin(), t.end());
     for (const auto& v : mesh.vertices) w->vertex_storage.insert(w->vertex_storage.end(), {v.x(), v.y(), v.z()});
@@ -354,7 +384,7 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
     if (w.shape == WallShape::ConvexHull) {
       WallHits hits;
       const double look_gap = skin + kLookAhead * skin;
-      wall_contacts(body, x[bead], radius[bead], look_gap, hits);
+      gjk_contact(w, transformed(w.world_to_body, x[bead]), radius[bead], look_gap, hits);  // Bullet finds the candidates
       const double centre_distance = hits.count > 0 ? radius[bead] - hits.hit[0].overlap : radius[bead] + look_gap;
       clear.distance = static_cast<float>(0.999 * centre_distance);
       keep = hits.count > 0 && -hits.hit[0].overlap < skin;
@@ -418,24 +448,13 @@ void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre,
   const Eigen::Vector3d p = transformed(w.world_to_body, centre);
   const double reach = radius + max_gap;
   if (w.shape == WallShape::ConvexHull) {
-    btSphereShape sphere(radius);
-    btVoronoiSimplexSolver simplex;
-    btGjkEpaPenetrationDepthSolver epa;
-    const auto* hull = static_cast<const btConvexShape*>(w.shape_bt.get());
-    btGjkPairDetector gjk(&sphere, hull, &simplex, &epa);
-    btDiscreteCollisionDetectorInterface::ClosestPointInput input;
-    input.m_transformA.setIdentity();
-    input.m_transformA.setOrigin(bt(p));
-    input.m_transformB.setIdentity();
-    input.m_maximumDistanceSquared = reach * reach * 4;
-    GjkResult result;
-    gjk.getClosestPoints(input, result, nullptr);
-    if (!result.has || result.distance >= max_gap) return;
-    Eigen::Vector3d normal = eig(result.normal);
-    const double len = normal.norm();
-    if (!(len > 0)) return;
-    normal /= len;
-    out.hit[0] = {rotated(w.body_to_world.linear(), normal), transformed(w.body_to_world, eig(result.point)), -result.distance};
+    if (!w.exact_hull) {
+      gjk_contact(w, p, radius, max_gap, out);
+      return;
+    }
+    const HullPoint h = hull_closest(w.prisms, w.mesh.vertices, w.mesh.triangles, p, reach);
+    if (!h.found || h.distance - radius >= max_gap) return;
+    out.hit[0] = {rotated(w.body_to_world.linear(), h.normal), transformed(w.body_to_world, h.point), radius - h.distance};
     out.count = 1;
     return;
   }

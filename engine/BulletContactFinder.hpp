@@ -12,7 +12,8 @@
 // - Narrowphase for a bead and a wall body, in the body frame: for meshes, triangles from
 //   processAllTriangles with our own closest-point test and feature de-duplication (one
 //   contact per face, edge or vertex region; near-parallel contacts merged); for hulls,
-//   Bullet's GJK (EPA when the centre is inside).
+//   Bullet's GJK (EPA when the centre is inside) narrows the candidates at list builds, and
+//   the contact of every step is our exact closest point over the hull's faces.
 #include "engine/CellGridPairFinder.hpp"
 #include "engine/TriangleMesh.hpp"
 
@@ -56,6 +57,12 @@ enum class BeadPairMethod {
 struct ContactFinderSettings {
   BeadPairMethod bead_pairs = BeadPairMethod::CellGrid;
   double skin_m = 3e-4;             // Verlet skin, m: candidates are kept within this gap
+  // Convex hull bodies (baffles) that are closed and convex: the contact geometry of every
+  // step and every query is our own exact closest point over the hull's faces
+  // (contact/ConvexHull.hpp); Bullet's GJK/EPA narrows the candidates at list builds. false:
+  // GJK/EPA for every hull query (what the exact one is tested against). A hull that is not
+  // closed and convex always goes through GJK.
+  bool exact_hulls = true;
   double merge_angle_deg = 15.0;    // contacts of one bead with one mesh whose normals are
                                     // closer than this are merged (the deepest kept): the
                                     // concave seam between two shell facets gives one contact
