@@ -81,7 +81,7 @@ inline HullPoint hull_closest(const std::vector<TrianglePrism>& prisms, const st
     return out;
   }
   double best = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d q;
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();
   for (std::size_t f = 0; f < prisms.size(); ++f) {
     if (!(prisms[f].normal.dot(p) - prisms[f].offset > 0)) continue;  // p behind it: not the nearest
     ClosestPoint cp;
