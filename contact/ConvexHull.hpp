@@ -69,26 +69,28 @@ inline HullPoint hull_closest(const std::vector<TrianglePrism>& prisms, const st
                               const std::vector<std::array<int, 3>>& triangles, const Eigen::Vector3d& p,
                               double reach) {
   HullPoint out;
+  // One pass: the nearest face plane for inside, and (only for faces with p on their outer
+  // side, so only when p is outside) the nearest face point, each plane distance computed once.
   double s_max = -std::numeric_limits<double>::infinity();
   std::size_t nearest_plane = 0;
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();
   for (std::size_t f = 0; f < prisms.size(); ++f) {
     const double s = prisms[f].normal.dot(p) - prisms[f].offset;
     if (s > s_max) s_max = s, nearest_plane = f;
+    if (!(s > 0)) continue;  // p behind it: not the nearest
+    ClosestPoint cp;
+    double d2;
+    if (!near_point(prism_side_at(prisms[f], p, s, reach), prisms[f], vertices.data(), triangles[f], p, cp, d2) ||
+        !(d2 < best))
+      continue;
+    best = d2;
+    q = cp.point;
   }
   if (s_max <= 0) {  // inside or on the boundary
     const TrianglePrism& f = prisms[nearest_plane];
     out = {true, p - s_max * f.normal, f.normal, s_max};
     return out;
-  }
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d q = Eigen::Vector3d::Zero();
-  for (std::size_t f = 0; f < prisms.size(); ++f) {
-    if (!(prisms[f].normal.dot(p) - prisms[f].offset > 0)) continue;  // p behind it: not the nearest
-    ClosestPoint cp;
-    double d2;
-    if (!near_point(prisms[f], vertices.data(), triangles[f], p, reach, cp, d2) || !(d2 < best)) continue;
-    best = d2;
-    q = cp.point;
   }
   const double distance = std::sqrt(best);
   if (!(distance < reach) || !(distance > 0)) return out;

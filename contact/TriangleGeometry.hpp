@@ -88,9 +88,8 @@ struct PrismSide {
 // barycentric weights are off by 1e-13 m on thin 0.15 m triangles; so a caller that skips these
 // decides as one that tests them all). OverFace: p projects inside
 // the triangle. NearEdge: anything else, including a degenerate triangle (use Ericson).
-TUMBLE_INLINE PrismSide prism_side(const TrianglePrism& t, const Eigen::Vector3d& p, double reach) {
-  if (!t.valid) return {PrismSide::Kind::NearEdge, 0.0, 0.0};
-  const double d = t.normal.dot(p) - t.offset;
+// The same, with p's signed distance d from the (valid) triangle's plane already known.
+TUMBLE_INLINE PrismSide prism_side_at(const TrianglePrism& t, const Eigen::Vector3d& p, double d, double reach) {
   double out = 0;  // the furthest distance outside an edge plane, 0 inside all three
   for (int e = 0; e < 3; ++e) out = std::max(out, t.edge_normal[e].dot(p) - t.edge_offset[e]);
   const double bound2 = d * d + out * out;
@@ -98,14 +97,17 @@ TUMBLE_INLINE PrismSide prism_side(const TrianglePrism& t, const Eigen::Vector3d
   if (bound2 > limit * limit) return {PrismSide::Kind::OutOfReach, d, bound2};
   return {out > 0 ? PrismSide::Kind::NearEdge : PrismSide::Kind::OverFace, d, bound2};
 }
+TUMBLE_INLINE PrismSide prism_side(const TrianglePrism& t, const Eigen::Vector3d& p, double reach) {
+  if (!t.valid) return {PrismSide::Kind::NearEdge, 0.0, 0.0};
+  return prism_side_at(t, p, t.normal.dot(p) - t.offset, reach);
+}
 
 // The closest point of a triangle (vertex indices tri into vertices, its prism t) to p, unless
 // it is certainly out of reach: over the face it is the projection on the plane, near an edge or
 // vertex Ericson's. Returns false when out of reach; d2 is then a lower bound of the squared
 // distance.
-TUMBLE_INLINE bool near_point(const TrianglePrism& t, const Eigen::Vector3d* vertices, const std::array<int, 3>& tri,
-                              const Eigen::Vector3d& p, double reach, ClosestPoint& cp, double& d2) {
-  const PrismSide side = prism_side(t, p, reach);
+TUMBLE_INLINE bool near_point(const PrismSide& side, const TrianglePrism& t, const Eigen::Vector3d* vertices,
+                              const std::array<int, 3>& tri, const Eigen::Vector3d& p, ClosestPoint& cp, double& d2) {
   switch (side.kind) {
     case PrismSide::Kind::OutOfReach: d2 = side.bound2; return false;
     case PrismSide::Kind::OverFace:
@@ -117,6 +119,10 @@ TUMBLE_INLINE bool near_point(const TrianglePrism& t, const Eigen::Vector3d* ver
   cp = closest_point_on_triangle(p, vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]);
   d2 = (p - cp.point).squaredNorm();
   return true;
+}
+TUMBLE_INLINE bool near_point(const TrianglePrism& t, const Eigen::Vector3d* vertices, const std::array<int, 3>& tri,
+                              const Eigen::Vector3d& p, double reach, ClosestPoint& cp, double& d2) {
+  return near_point(prism_side(t, p, reach), t, vertices, tri, p, cp, d2);
 }
 
 }  // namespace tumble

@@ -288,6 +288,7 @@ int BulletContactFinder::add_wall(const TriangleMesh& mesh, WallShape shape) {
 
 int BulletContactFinder::wall_count() const { return static_cast<int>(impl_->walls.size()); }
 double BulletContactFinder::wall_reach(int body) const { return impl_->walls[body]->reach; }
+bool BulletContactFinder::exact_hull(int body) const { return impl_->walls[body]->exact_hull; }
 
 void BulletContactFinder::set_wall_transform(int body, const Eigen::Isometry3d& body_to_world) {
   Wall& w = *impl_->walls[body];

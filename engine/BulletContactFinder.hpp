@@ -80,6 +80,9 @@ class BulletContactFinder {
   int wall_count() const;
   // Largest distance of the body's vertices from the origin of its frame, m.
   double wall_reach(int body) const;
+  // Whether a convex hull body's contacts of every step are the exact closest point (a closed
+  // convex hull with exact_hulls set); false for meshes and for hulls that go through GJK/EPA.
+  bool exact_hull(int body) const;
   void set_wall_transform(int body, const Eigen::Isometry3d& body_to_world);
 
   // Rebuilds the candidate lists from the broadphase. Bead pairs (i < j, sorted) whose gap

@@ -63,6 +63,8 @@ int World::add_wall(const WallBody& body, const TriangleMesh& mesh) {
   return index;
 }
 
+bool World::wall_exact_hull(int body) const { return finder_->exact_hull(body); }
+
 void World::add_bead(const BeadSpec& bead) {
   if (bead.material < 0 || static_cast<std::size_t>(bead.material) >= materials_.size())
     throw std::invalid_argument("bead " + std::to_string(bead.id) + ": material index out of range");

@@ -103,6 +103,9 @@ class World {
   const BeadPairList& bead_pairs() const { return pairs_; }
   const WallCandidateList& wall_candidates() const { return walls_; }
   const std::vector<std::int64_t>& lost_bead_ids() const { return lost_ids_; }
+  const std::vector<WallBody>& wall_bodies() const { return wall_bodies_; }
+  // Whether a hull body's per-step contacts are the exact closest point (BulletContactFinder).
+  bool wall_exact_hull(int body) const;
   // Gravity may change between steps (a settling ramp); m/s^2.
   void set_gravity(const Eigen::Vector3d& g) { settings_.gravity_m_s2 = g; }
   // The time step may change between steps (Simulation cuts it to keep contact_stability

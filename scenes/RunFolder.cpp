@@ -130,6 +130,7 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
       << sim.time_step().hertz_time_s << " s), skin " << scene.skin_m * 1e3 << " mm, threads " << omp_get_max_threads();
     log.line(t.str());
     for (const auto& warn : sim.time_step().warnings) log.line("warning: " + warn);
+    for (const auto& warn : sim.warnings()) log.line("warning: " + warn);
   }
 
   const std::int64_t first_step = w.step_count();

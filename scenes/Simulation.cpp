@@ -117,8 +117,14 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
   world_->add_wall({"shell", mat(scene_.drum.materials.shell), true, WallShape::TriangleMesh}, d.shell);
   world_->add_wall({"front", mat(scene_.drum.materials.front), false, WallShape::TriangleMesh}, d.front);
   world_->add_wall({"rear", mat(scene_.drum.materials.rear), false, WallShape::TriangleMesh}, d.rear);
-  for (const auto& b : d.baffles)
-    world_->add_wall({b.name.empty() ? "baffle" : b.name, mat(scene_.drum.materials.baffles), false, WallShape::ConvexHull}, b);
+  for (const auto& b : d.baffles) {
+    const std::string name = b.name.empty() ? "baffle" : b.name;
+    const int body = world_->add_wall({name, mat(scene_.drum.materials.baffles), false, WallShape::ConvexHull}, b);
+    if (!world_->wall_exact_hull(body))
+      warnings_.push_back("baffle '" + name + "' (" + std::to_string(b.triangles.size()) +
+                          " triangles) is not a closed convex polyhedron with shared vertices: it is taken as the "
+                          "convex hull of its vertices, and its contacts go through Bullet's GJK/EPA at every step (slower)");
+  }
   for (const auto& b : insert_beads(scene_, d.baffles)) world_->add_bead(b);
 }
 

@@ -42,6 +42,10 @@ class Simulation {
   const World& world() const { return *world_; }
   const Scene& scene() const { return scene_; }
   const TimeStepChoice& time_step() const { return dt_; }
+  // What the scene's bodies made the engine do other than asked (tumble run logs them): a
+  // baffle that is not a closed convex polyhedron is taken as the convex hull of its vertices,
+  // through Bullet's GJK/EPA at every step.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   const std::vector<std::int64_t>& counts() const { return counts_; }
 
   // Settling: steps with the drum at rest until the mean kinetic energy per bead falls below
@@ -88,6 +92,7 @@ class Simulation {
  private:
   Scene scene_;
   TimeStepChoice dt_;
+  std::vector<std::string> warnings_;
   std::vector<std::int64_t> counts_;
   std::unique_ptr<World> world_;
   Eigen::Vector3d full_gravity_{0.0, -9.81, 0.0};  // m/s^2, the World's gravity after settling

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 using namespace tumble;
 
@@ -130,4 +132,54 @@ TEST(Rotation, ResetWallHistoryDropsTheWallSpringsAtTheStart) {
   EXPECT_EQ(springs_at_start(true, &reset_active), 0.0);
   EXPECT_GT(reset_active, 100);
   EXPECT_EQ(reset_active, kept_active);
+}
+
+namespace {
+// The quickstart's beads, few of them, in the shipped 300 mm drum with 8 long baffles, or with
+// the baffle file replaced.
+Scene shipped_8lb_scene(const std::string& baffles) {
+  Scene s = read_scene(kScenes + "/quickstart.yaml");
+  const std::string dir = std::string(TUMBLE_SOURCE_DIR) + "/assets/drum300/8LB/";
+  s.drum.generate.reset();
+  s.drum.files = DrumFiles{dir + "shell.stl", dir + "front.stl", dir + "rear.stl", baffles.empty() ? dir + "baffles.obj" : baffles, 0.001};
+  s.fill.ratio.reset();
+  s.fill.counts = {40, 20};
+  return s;
+}
+}  // namespace
+
+TEST(Baffles, ShippedBafflesAreExactHullsAndANonConvexOneIsNamedInAWarning) {
+  {
+    Simulation sim(shipped_8lb_scene(""));
+    int hulls = 0;
+    for (int b = 0; b < static_cast<int>(sim.world().wall_bodies().size()); ++b)
+      if (sim.world().wall_bodies()[b].shape == WallShape::ConvexHull) {
+        ++hulls;
+        EXPECT_TRUE(sim.world().wall_exact_hull(b)) << sim.world().wall_bodies()[b].name;
+      }
+    EXPECT_EQ(hulls, 8);
+    EXPECT_TRUE(sim.warnings().empty());
+  }
+  // An L-shaped baffle (two boxes side by side sharing a face, concave at the inner corner),
+  // written as OBJ: loaded, taken through GJK, and named in the warning.
+  const std::string path = std::string(::testing::TempDir()) + "/l_baffle.obj";
+  {
+    std::ofstream f(path);
+    // Outline in x-y (mm): (140,-1) (150,-1) (150,1) (142,1) (142,10) (140,10), extruded over z in [-20, 20].
+    const double xy[6][2] = {{140, -1}, {150, -1}, {150, 1}, {142, 1}, {142, 10}, {140, 10}};
+    for (double z : {-20.0, 20.0})
+      for (const auto& p : xy) f << "v " << p[0] << " " << p[1] << " " << z << "\n";
+    f << "o l_baffle\n";
+    for (int k = 0; k < 6; ++k) {  // side quads as two triangles; vertices 1-based
+      const int a = k + 1, b = (k + 1) % 6 + 1, c = b + 6, d = a + 6;
+      f << "f " << a << " " << b << " " << c << "\nf " << a << " " << c << " " << d << "\n";
+    }
+    f << "f 1 3 2\nf 1 4 3\nf 1 6 4\nf 4 6 5\n";        // bottom cap (z = -20)
+    f << "f 7 8 9\nf 7 9 10\nf 7 10 12\nf 10 11 12\n";  // top cap (z = 20)
+  }
+  Simulation sim(shipped_8lb_scene(path));
+  ASSERT_EQ(sim.warnings().size(), 1u);
+  EXPECT_NE(sim.warnings()[0].find("l_baffle"), std::string::npos) << sim.warnings()[0];
+  EXPECT_NE(sim.warnings()[0].find("GJK"), std::string::npos) << sim.warnings()[0];
+  std::remove(path.c_str());
 }
