@@ -4,11 +4,13 @@
 
 #include <Eigen/Geometry>
 #include "scenes/InputError.hpp"
+#include "scenes/SnapshotIO.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <sstream>
 
 namespace tumble {
 
@@ -49,9 +51,63 @@ bool near_convex(const TriangleMesh& m, const Eigen::Vector3d& p, double clear) 
   return inside;
 }
 
+// The beads of the scene's fill.from_snapshot, checked against the scene: classes by name,
+// radii within their class's range, every bead inside the drum (overlapping a wall by at most
+// a tenth of its radius, as a settled bed may) and clear of the baffles' insides.
+std::vector<BeadSpec> beads_from_snapshot(const Scene& scene, const std::vector<TriangleMesh>& baffles) {
+  const std::string& path = scene.fill.from_snapshot;
+  const Snapshot start = read_snapshot(path);
+  const auto fail = [&](const std::string& msg) -> void { throw InputError(scene.file, 0, "fill.from_snapshot", path + ": " + msg); };
+  const double R = 0.5 * scene.drum.inner_diameter_m, H = 0.5 * scene.drum.depth_m;
+  const auto mm = [](double m) { std::ostringstream o; o << m * 1e3 << " mm"; return o.str(); };
+  if (std::abs(start.drum.inner_diameter_m - scene.drum.inner_diameter_m) > 1e-6 * scene.drum.inner_diameter_m ||
+      std::abs(start.drum.depth_m - scene.drum.depth_m) > 1e-6 * scene.drum.depth_m)
+    fail("the snapshot's drum is " + mm(start.drum.inner_diameter_m) + " x " + mm(start.drum.depth_m) + ", the scene's " +
+         mm(scene.drum.inner_diameter_m) + " x " + mm(scene.drum.depth_m));
+  if (!baffles.empty()) {  // the baffles start at the drum's angle 0: the snapshot's must put them there too
+    const double pitch = 2 * M_PI / static_cast<double>(baffles.size());
+    const double off = std::remainder(start.drum.angle_rad, pitch);
+    if (std::abs(off) > 1e-9)
+      fail("the snapshot's drum angle (" + std::to_string(start.drum.angle_rad) +
+           " rad) does not put the baffles where the scene starts them (a multiple of " + std::to_string(pitch) + " rad)");
+  }
+  std::vector<int> to_scene(start.classes.size(), -1);
+  for (std::size_t k = 0; k < start.classes.size(); ++k)
+    for (std::size_t c = 0; c < scene.classes.size(); ++c)
+      if (scene.classes[c].name == start.classes[k].name) to_scene[k] = static_cast<int>(c);
+  std::vector<BeadSpec> beads(start.size());
+  for (std::size_t n = 0; n < start.size(); ++n) {
+    const std::string which = "bead id " + std::to_string(start.id[n]) + " (bead row " + std::to_string(n + 1) + ")";
+    if (to_scene[start.cls[n]] < 0) fail(which + ": its class '" + start.classes[start.cls[n]].name + "' is not a class of the scene");
+    const BeadClass& bc = scene.classes[to_scene[start.cls[n]]];
+    const double r = start.radius[n], lo = 0.5 * bc.diameter_m * (1 - bc.diameter_spread), hi = 0.5 * bc.diameter_m * (1 + bc.diameter_spread);
+    if (r < lo * (1 - 1e-6) || r > hi * (1 + 1e-6))
+      fail(which + ": radius " + mm(r) + " is outside class '" + bc.name + "' (" + mm(lo) + " to " + mm(hi) + "); is the file in metres?");
+    const Eigen::Vector3d& p = start.position[n];
+    const double wall_overlap = std::max(std::hypot(p.x(), p.y()) + r - R, std::abs(p.z()) + r - H);
+    if (!(wall_overlap <= 0.1 * r))
+      fail(which + " at (" + mm(p.x()) + ", " + mm(p.y()) + ", " + mm(p.z()) + ") overlaps the drum's wall by " + mm(wall_overlap) +
+           ", more than a tenth of its radius: is the snapshot of this drum, in metres?");
+    for (const auto& m : baffles)
+      if (near_convex(m, p, 0.0))
+        fail(which + " at (" + mm(p.x()) + ", " + mm(p.y()) + ", " + mm(p.z()) + ") has its centre inside baffle '" + m.name + "'");
+    BeadSpec& b = beads[n];
+    b.id = static_cast<std::int64_t>(n);
+    b.cls = to_scene[start.cls[n]];
+    b.material = scene.material_index(bc.material);
+    b.density_kg_m3 = scene.materials[b.material].density_kg_m3;
+    b.radius_m = r;
+    b.position = p;
+    b.velocity = start.velocity[n];
+    b.spin = start.spin[n];
+  }
+  return beads;
+}
+
 }  // namespace
 
 std::vector<BeadSpec> insert_beads(const Scene& scene, const std::vector<TriangleMesh>& baffles) {
+  if (!scene.fill.from_snapshot.empty()) return beads_from_snapshot(scene, baffles);
   const std::vector<std::int64_t> counts = bead_counts(scene);
   const std::int64_t total = std::accumulate(counts.begin(), counts.end(), std::int64_t{0});
   if (total <= 0) throw InputError(scene.file, 0, "fill", "the fill gives no beads");

@@ -14,7 +14,8 @@ namespace tumble {
 // Beads per class: exact counts, or the fill ratio's solid volume split by volume shares.
 std::vector<std::int64_t> bead_counts(const Scene& scene);
 
-// Initial beads (ids 0..N-1), at rest. baffles: convex baffle meshes in the drum frame at
+// Initial beads (ids 0..N-1), at rest; or, with fill.from_snapshot, the snapshot's beads
+// (ids 0..N-1 in its row order) with their radii, velocities and spins. baffles: convex baffle meshes in the drum frame at
 // angle 0. Throws InputError (key fill) when the drum cannot hold the beads.
 std::vector<BeadSpec> insert_beads(const Scene& scene, const std::vector<TriangleMesh>& baffles);
 

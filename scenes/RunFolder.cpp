@@ -117,7 +117,9 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
     const double r = 0.5 * scene.drum.inner_diameter_m;
     const double fill = scene.fill.ratio ? *scene.fill.ratio : solid / scene.fill.packing / (M_PI * r * r * scene.drum.depth_m);
     s << "# fill_ratio: " << fill << "\n# initial_state: "
-      << (scene.fill.initial == InitialState::Mixed ? "mixed" : "side_by_side") << "\n";
+      << (scene.fill.from_snapshot.empty() ? (scene.fill.initial == InitialState::Mixed ? "mixed" : "side_by_side")
+                                           : "from_snapshot " + scene.fill.from_snapshot)
+      << "\n";
     write_file_atomic((dir / "scene.resolved.yaml").string(), s.str());
   }
   if (!resume) {

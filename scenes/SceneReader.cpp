@@ -404,8 +404,27 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
   // Fill.
   {
     const Section f = top.sub("fill");
-    f.allow_only({"ratio", "packing", "volume_shares", "counts", "initial_state", "lattice_spacing"});
-    if (f.has("ratio") == f.has("counts")) f.fail("ratio", "give exactly one of 'ratio' (fill ratio of the drum volume) or 'counts' (beads per class)");
+    f.allow_only({"ratio", "packing", "volume_shares", "counts", "initial_state", "lattice_spacing", "from_snapshot"});
+    if (f.has("from_snapshot")) {
+      for (const char* k : {"ratio", "packing", "volume_shares", "counts", "initial_state", "lattice_spacing"})
+        if (f.has(k)) f.fail(k, "not allowed with 'from_snapshot' (the snapshot gives the beads and their places)");
+      scene.fill.from_snapshot = resolve(base_dir, f.text("from_snapshot"));
+      if (!exists(scene.fill.from_snapshot))
+        f.fail("from_snapshot", "snapshot file '" + scene.fill.from_snapshot + "' does not exist");
+      const Snapshot start = read_snapshot(scene.fill.from_snapshot);  // InputError names its file and line
+      std::vector<int> to_scene(start.classes.size(), -1);
+      std::string names;
+      for (const auto& bc : scene.classes) names += (names.empty() ? "" : ", ") + bc.name;
+      for (std::size_t k = 0; k < start.classes.size(); ++k) {
+        for (std::size_t c = 0; c < scene.classes.size(); ++c)
+          if (scene.classes[c].name == start.classes[k].name) to_scene[k] = static_cast<int>(c);
+        if (to_scene[k] < 0)
+          f.fail("from_snapshot", "the snapshot's class '" + start.classes[k].name + "' is not a class of the scene (" + names + ")");
+      }
+      scene.fill.counts.assign(scene.classes.size(), 0);
+      for (const int c : start.cls) ++scene.fill.counts[to_scene[c]];
+      if (start.size() == 0) f.fail("from_snapshot", "the snapshot holds no beads");
+    } else if (f.has("ratio") == f.has("counts")) f.fail("ratio", "give exactly one of 'ratio' (fill ratio of the drum volume) or 'counts' (beads per class)");
     if (f.has("ratio")) {
       scene.fill.ratio = f.number("ratio", 0, 0.6, true, false);
       scene.fill.packing = f.number_or("packing", 0.6, 0, 0.74, true, false);
@@ -419,7 +438,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
         }
         if (std::abs(sum - 1) > 1e-9) f.fail("volume_shares", "shares must add up to 1, they add up to " + fmt(sum));
       }
-    } else {
+    } else if (f.has("counts")) {
       const Section c = f.sub("counts");
       for (const auto& bc : scene.classes) scene.fill.counts.push_back(c.integer(bc.name, 0, 100000000));
     }

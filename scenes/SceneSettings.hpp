@@ -57,6 +57,11 @@ struct FillSettings {
   std::vector<std::int64_t> counts;      // per class; used when ratio is not given
   InitialState initial = InitialState::Mixed;
   double lattice_spacing = 1.05;         // 1: insertion lattice spacing over the largest diameter
+  // Or the beads of a Tumble snapshot file (resolved path; empty: the lattice above): their
+  // classes (by name), radii, positions, velocities and spins are the start, e.g. a bed settled
+  // once for many runs, or another code's start converted to a snapshot. counts are then the
+  // snapshot's beads per class.
+  std::string from_snapshot;
 };
 
 struct SettlingSettings {

@@ -5,7 +5,9 @@
   gen_peer.py work SCENE [--seed S] [--out DIR] write bench/peers/work/<scene>/: ASCII STL meshes
                                     (converted from Tumble's binary STL / OBJ, still in mm;
                                     the decks scale them by 0.001) and the initial beads
-                                    (beads.data, LAMMPS granular data file, metres)
+                                    (beads.data, LAMMPS granular data file, metres; the same
+                                    beads as a Tumble snapshot, start.snapshot.txt, for
+                                    `fill: {from_snapshot: ...}`)
 
 Pure Python (no numpy). Scene values are copied from bench/*.yaml and
 scenes/paper-materials.yaml; keep them in step (see README.md).
@@ -220,9 +222,10 @@ def write_ascii_stl(path, tris, name):
 
 
 # ---- beads --------------------------------------------------------------------------------
-def beads(scene, seed):
+def lattice(scene, seed):
     """FCC lattice (nearest neighbours 3.15 mm apart) inside the drum, clear of the walls and
-    baffles by 0.1 mm, lowest sites first, classes randomly mixed (as Tumble's insertion)."""
+    baffles by 0.1 mm, lowest sites first, classes randomly mixed (as Tumble's insertion):
+    [((y, x, z) in mm, type)], type 1 = 3 mm, 2 = 2 mm."""
     s = SCENES[scene]
     R, H = s["diameter"] / 2.0, s["depth"] / 2.0
     rmax, gap = 1.5, 0.1
@@ -256,13 +259,43 @@ def beads(scene, seed):
     rng = random.Random(seed)
     types = [1] * s["n3"] + [2] * s["n2"]
     rng.shuffle(types)
+    return list(zip(sites, types))
+
+
+def beads(scene, seed):
+    """The lattice as a LAMMPS granular data file (metres)."""
+    s = SCENES[scene]
+    R, H = s["diameter"] / 2.0, s["depth"] / 2.0
+    beads = lattice(scene, seed)
+    n = len(beads)
     lines = ["LIGGGHTS peer beads for %s, seed %d (gen_peer.py)" % (scene, seed), "",
              "%d atoms" % n, "4 atom types", "",
              "%g %g xlo xhi" % (-R * 1.04e-3, R * 1.04e-3), "%g %g ylo yhi" % (-R * 1.04e-3, R * 1.04e-3),
              "%g %g zlo zhi" % (-H * 1.2e-3, H * 1.2e-3), "", "Atoms", ""]
-    for idx, ((y, x, z), t) in enumerate(zip(sites, types)):
+    for idx, ((y, x, z), t) in enumerate(beads):
         lines.append("%d %d %.4f %.1f %.9f %.9f %.9f" % (idx + 1, t, 0.003 if t == 1 else 0.002, RHO_CA,
                                                           x * 1e-3, y * 1e-3, z * 1e-3))
+    return "\n".join(lines) + "\n"
+
+
+def start_snapshot(scene, seed):
+    """The same lattice as a Tumble snapshot (tumble-snapshot/1, metres, at rest), for a Tumble
+    scene with `fill: {from_snapshot: ...}`: both codes then start from the same places.
+    Classes by the names of Tumble's benchmark scenes (small = 2 mm, large = 3 mm)."""
+    s = SCENES[scene]
+    lines = ["format: tumble-snapshot/1", "scene: %s-liggghts-lattice-seed-%d" % (scene, seed), "version: gen_peer.py",
+             "time_s: 0", "rotation_time_s: 0", "step: 0",
+             "drum_inner_diameter_m: %r" % (s["diameter"] * 1e-3), "drum_depth_m: %r" % (s["depth"] * 1e-3),
+             "drum_baffles: %d" % s["baffles"], "drum_baffle_height_m: %r" % (s.get("baffle_h", 0) * 1e-3),
+             "drum_baffle_thickness_m: %r" % (s.get("baffle_t", 0) * 1e-3), "drum_angle_rad: 0", "drum_speed_rpm: %r" % s["rpm"],
+             "index_class: 0", "class: 0 small 0.002 CA #e8731c", "class: 1 large 0.003 CA #1c1c1c"]
+    beads = lattice(scene, seed)
+    lines += ["beads: %d" % len(beads),
+              "id,class,radius_m,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,first_wall_contact_s"]
+    for idx, ((y, x, z), t) in enumerate(beads):
+        lines.append("%d,%d,%s,%.9f,%.9f,%.9f,0,0,0,0,0,0,none" % (idx + 1, 1 if t == 1 else 0, "0.0015" if t == 1 else "0.001",
+                                                                x * 1e-3, y * 1e-3, z * 1e-3))  # as beads.data
+    lines += ["contacts: 0", "id_i,id_j"]
     return "\n".join(lines) + "\n"
 
 
@@ -277,6 +310,8 @@ def work(scene, seed, out=None):
         write_ascii_stl(os.path.join(out, "meshes", "baffles.stl"), read_obj(os.path.join(src, "baffles.obj")), "baffles")
     with open(os.path.join(out, "beads.data"), "w") as f:
         f.write(beads(scene, seed))
+    with open(os.path.join(out, "start.snapshot.txt"), "w") as f:
+        f.write(start_snapshot(scene, seed))
     print(out)
 
 

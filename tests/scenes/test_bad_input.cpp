@@ -147,6 +147,15 @@ Case snapshot_case(std::string id, std::string what, std::function<std::string()
 
 std::string snapshot_edit(const std::string& from, const std::string& to) { return edit(snapshot_text(), from, to); }
 
+// A scene whose fill is `fill: {FILL}`, with the snapshot text written beside it as ID.snapshot.txt.
+Case start_case(std::string id, std::string what, std::function<std::string()> snapshot, std::string fill,
+                std::vector<std::string> expect) {
+  return {id, std::move(what), [id, snapshot, fill] {
+            write(work_dir() / (id + ".snapshot.txt"), snapshot());
+            return scene_file(id, edit(kScene, "fill: {ratio: 0.1}", "fill: {" + replace_all(fill, "SNAP", id + ".snapshot.txt") + "}"));
+          }, "run", std::move(expect)};
+}
+
 std::string cut_after_line(const std::string& t, int lines) {
   std::size_t p = 0;
   for (int k = 0; k < lines && p != std::string::npos; ++k) p = t.find('\n', p + 1);
@@ -346,6 +355,24 @@ std::vector<Case> cases() {
                               return t.replace(p, t.find('\n', p) - p, "drum_inner_diameter_m: 0");
                             },
                             {"drum_inner_diameter_m", "> 0"}));
+  // A start from a snapshot (fill.from_snapshot).
+  c.push_back(start_case("start_with_counts", "fill.from_snapshot together with counts", snapshot_text,
+                         "from_snapshot: SNAP, counts: {small: 2, large: 1}", {"fill.counts", "from_snapshot"}));
+  c.push_back(start_case("start_missing", "fill.from_snapshot naming a missing file", snapshot_text, "from_snapshot: nowhere.txt",
+                         {"fill.from_snapshot", "nowhere.txt", "does not exist"}));
+  c.push_back(start_case("start_unknown_class", "start snapshot with a class the scene lacks",
+                         [] { return snapshot_edit("class: 1 large", "class: 1 medium"); }, "from_snapshot: SNAP",
+                         {"fill.from_snapshot", "'medium'", "small, large"}));
+  c.push_back(start_case("start_other_drum", "start snapshot of a 50 mm drum in a 40 mm scene", [] {
+                           std::string t = snapshot_text();
+                           const auto p = t.find("drum_inner_diameter_m: ");
+                           return t.replace(p, t.find('\n', p) - p, "drum_inner_diameter_m: 0.05");
+                         }, "from_snapshot: SNAP", {"fill.from_snapshot", "50 mm", "40 mm"}));
+  c.push_back(start_case("start_bead_outside", "start snapshot with a bead beyond the shell",
+                         [] { return snapshot_edit("\n3,0,0.001,0.008,-0.015,", "\n3,0,0.001,0.008,-0.025,"); }, "from_snapshot: SNAP",
+                         {"fill.from_snapshot", "bead id 3", "overlaps the drum's wall"}));
+  c.push_back(start_case("start_radius_in_mm", "start snapshot with radii in mm", [] { return snapshot_edit(",0.0015,", ",1.5,"); },
+                         "from_snapshot: SNAP", {"fill.from_snapshot", "bead id 2", "metres"}));
   c.push_back(snapshot_case("snapshot_binary", "binary garbage as a snapshot",
                             [] { return std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16); }, {"format"}));
   return c;

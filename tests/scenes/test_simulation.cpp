@@ -4,12 +4,14 @@
 #include "scenes/InputError.hpp"
 #include "scenes/SceneReader.hpp"
 #include "scenes/Simulation.hpp"
+#include "scenes/SnapshotIO.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 
 using namespace tumble;
 
@@ -182,4 +184,46 @@ TEST(Baffles, ShippedBafflesAreExactHullsAndANonConvexOneIsNamedInAWarning) {
   EXPECT_NE(sim.warnings()[0].find("l_baffle"), std::string::npos) << sim.warnings()[0];
   EXPECT_NE(sim.warnings()[0].find("GJK"), std::string::npos) << sim.warnings()[0];
   std::remove(path.c_str());
+}
+
+TEST(FromSnapshot, ARunStartsFromTheSnapshotsBeads) {
+  // A bed settled for a while, written as a snapshot, is the start of a scene that names it:
+  // the same classes, radii, places, velocities and spins (to the snapshot's printed digits).
+  Scene s = read_scene(kScenes + "/quickstart.yaml");
+  Simulation sim(s);
+  for (int k = 0; k < 400; ++k) ASSERT_FALSE(sim.settle_step().result.problem);
+  const Snapshot before = sim.snapshot(false);
+  const std::string dir = std::string(::testing::TempDir());
+  write_snapshot(before, dir + "/start.txt");
+  std::string text;
+  {
+    std::ifstream in(kScenes + "/quickstart.yaml");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text.replace(text.find("include: paper-materials.yaml"), 29, "include: " + kScenes + "/paper-materials.yaml");
+  const std::string fill = "fill: {ratio: 0.125, packing: 0.6, initial_state: mixed}";
+  ASSERT_NE(text.find(fill), std::string::npos);
+  text.replace(text.find(fill), fill.size(), "fill: {from_snapshot: start.txt}");
+  {
+    std::ofstream out(dir + "/from_snapshot.yaml");
+    out << text;
+  }
+  const Scene t = read_scene(dir + "/from_snapshot.yaml");
+  EXPECT_EQ(t.fill.counts, sim.counts());
+  Simulation again(t);
+  const BeadState& b = again.world().beads();
+  ASSERT_EQ(b.size(), before.size());
+  std::vector<std::int64_t> counted(t.classes.size(), 0);
+  for (std::size_t n = 0; n < before.size(); ++n) {
+    EXPECT_EQ(b.cls[n], before.cls[n]);
+    EXPECT_EQ(b.radius[n], before.radius[n]);
+    EXPECT_LT((b.x[n] - before.position[n]).norm(), 1e-12);
+    EXPECT_LT((b.v[n] - before.velocity[n]).norm(), 2e-8 * (1e-3 + before.velocity[n].norm()));  // 9 digits
+    EXPECT_LT((b.w[n] - before.spin[n]).norm(), 2e-8 * (1e-3 + before.spin[n].norm()));
+    ++counted[b.cls[n]];
+  }
+  EXPECT_EQ(counted, sim.counts());
+  EXPECT_GT(before.velocity[0].norm(), 0.0);  // the bed was still moving: velocities were carried
+  std::remove((dir + "/start.txt").c_str());
+  std::remove((dir + "/from_snapshot.yaml").c_str());
 }
