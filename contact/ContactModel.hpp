@@ -15,12 +15,20 @@
 
 namespace tumble {
 
-struct ContactModel {
-  RollingResistanceLaw rolling = ConstantDirectionalTorque{};
-  CohesionLaw cohesion = NoCohesion{};
+// Run-time choices inside the slots (uniform over a run: one predicted branch per contact or
+// batch, not a type of their own).
+struct LawOptions {
   // Clamp the total normal force at >= 0. Off by default: clamping biases restitution
   // upwards (0.3 -> 0.397 for CA beads, CONTACT.md).
   bool clamp_normal_force = false;
+  // Where the tangential slot tests the Coulomb limit (MindlinTangential.hpp).
+  TangentialLimit tangential_limit = TangentialLimit::TotalForce;
+};
+
+struct ContactModel {
+  RollingResistanceLaw rolling = ConstantDirectionalTorque{};
+  CohesionLaw cohesion = NoCohesion{};
+  LawOptions options;
 };
 
 // History the engine keeps per contact while it lasts.
@@ -53,7 +61,7 @@ using BodyInertia = BodyInertiaOf<double>;
 // evaluates one contact, S = Lanes a batch of kLanes contacts (contact/Lanes.hpp).
 template <class S, class Rolling, class Cohesion>
 TUMBLE_INLINE ContactForcesOf<S> evaluate_contact_laws(const Rolling& rolling, const Cohesion& cohesion,
-                                                       bool clamp_normal_force, const ContactConstantsOf<S>& c,
+                                                       const LawOptions& options, const ContactConstantsOf<S>& c,
                                                        const ContactGeometryOf<S>& g, const RelativeMotionOf<S>& m,
                                                        const BodyInertiaOf<S>& inertia, double dt,
                                                        ContactHistoryOf<S>& history) {
@@ -65,11 +73,14 @@ TUMBLE_INLINE ContactForcesOf<S> evaluate_contact_laws(const Rolling& rolling, c
   S f_n = hertz.force + damping_n * v_n;
   // Cohesion slot.
   f_n += cohesion_force<S>(cohesion, c, g.overlap);
-  if (clamp_normal_force) f_n = select(f_n < 0.0, S(0.0), f_n);
+  if (options.clamp_normal_force) f_n = select(f_n < 0.0, S(0.0), f_n);
   // Tangential slot.
   const VecOf<S> v_t = m.velocity - v_n * n;
-  const MindlinTangentialOf<S> t = mindlin_tangential<S>(c, mindlin_spring<S>(c, hertz.stiffness, damping_n), f_n, n,
-                                                         v_t, dt, history.tangential_spring);
+  const MindlinSpringOf<S> spring = mindlin_spring<S>(c, hertz.stiffness, damping_n);
+  const MindlinTangentialOf<S> t =
+      options.tangential_limit == TangentialLimit::TotalForce
+          ? mindlin_tangential<S>(c, spring, f_n, n, v_t, dt, history.tangential_spring)
+          : mindlin_tangential_spring_limit<S>(c, spring, f_n, n, v_t, dt, history.tangential_spring);
   history.tangential_spring = t.spring;
   // Rolling slot.
   const RollingInputOf<S> rin{c, g, m, f_n, hertz.force, hertz.stiffness, inertia.inv_inertia_1,
@@ -95,7 +106,7 @@ inline ContactForces evaluate_contact(const ContactModel& model, const ContactCo
                                       ContactHistory& history) {
   return std::visit(
       [&](const auto& rolling, const auto& cohesion) {
-        return evaluate_contact_laws<double>(rolling, cohesion, model.clamp_normal_force, c, g, m, inertia, dt, history);
+        return evaluate_contact_laws<double>(rolling, cohesion, model.options, c, g, m, inertia, dt, history);
       },
       model.rolling, model.cohesion);
 }

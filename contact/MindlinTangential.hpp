@@ -81,4 +81,37 @@ TUMBLE_INLINE MindlinTangentialOf<S> mindlin_tangential(const ContactConstantsOf
   return {f, xi, sliding};
 }
 
+// Where the Coulomb limit is tested (the scene's contact.tangential_limit).
+enum class TangentialLimit {
+  TotalForce,  // CONTACT.md (mindlin_tangential): spring + dashpot capped at mu_s F_n
+  SpringForce  // LIGGGHTS 3.8's `tangential history` (mindlin_tangential_spring_limit)
+};
+
+// LIGGGHTS 3.8's variant of the same spring and dashpot (tangential_model_history.h): the
+// spring is advanced by v_t dt first and then projected onto the tangent plane (its length not
+// kept); the spring force alone is tested against mu_s |F_n|; while sliding the force is the
+// spring's, scaled to the limit, with no dashpot, and the spring is set to match; while
+// sticking the dashpot is added uncapped, so |F_t| may exceed mu_s |F_n|. For the peer
+// comparison (bench/peers/README.md); the default is mindlin_tangential.
+template <class S>
+TUMBLE_INLINE MindlinTangentialOf<S> mindlin_tangential_spring_limit(const ContactConstantsOf<S>& c,
+                                                                     const MindlinSpringOf<S>& spring, S normal_force,
+                                                                     const VecOf<S>& n, const VecOf<S>& v_t, double dt,
+                                                                     const VecOf<S>& spring_before) {
+  const S s_t = spring.stiffness;
+  const VecOf<S> advanced = spring_before + v_t * S(dt);
+  VecOf<S> xi = advanced - dot(advanced, n) * n;
+  const VecOf<S> f_spring = -s_t * xi;
+  VecOf<S> f = f_spring + spring.damping * v_t;
+  const S limit = c.sliding_friction * select(normal_force < 0.0, S(-normal_force), normal_force);
+  const S f2 = squared_norm(f_spring);
+  const MaskOf<S> sliding = f2 > limit * limit;
+  if (any(sliding)) {  // f2 > limit^2 >= 0: the spring force is not zero here
+    const VecOf<S> capped = f_spring * (limit / lane_sqrt(select(sliding, f2, S(1.0))));
+    f = select(sliding, capped, f);
+    xi = select(sliding, VecOf<S>(-capped / s_t), xi);
+  }
+  return {f, xi, sliding};
+}
+
 }  // namespace tumble

@@ -24,7 +24,7 @@ namespace tumble {
 // material-pair constants. force_on_first, torque_on_first: count entries (N, N m) for the
 // pairs' first beads. Returns the largest overlap over the smaller diameter.
 template <class Rolling, class Cohesion, class Coefficients>
-TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion& cohesion, bool clamp_normal_force,
+TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion& cohesion, const LawOptions& options,
                                          double dt, const BeadState& b, const PackedPosition* packed,
                                          BeadPairList& pairs,
                                          const Coefficients& coefficients, const int* ks, int count,
@@ -79,7 +79,7 @@ TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion&
   if constexpr (keeps_rolling_spring<Rolling>) history.rolling_spring = vec(pairs.rolling_spring, k);
 
   const ContactForcesOf<Lanes> f =
-      evaluate_contact_laws<Lanes>(rolling, cohesion, clamp_normal_force, c, g, m, inertia, dt, history);
+      evaluate_contact_laws<Lanes>(rolling, cohesion, options, c, g, m, inertia, dt, history);
 
   const Lanes ratio = g.overlap / (2.0 * lane_min(r1, r2));
   double worst = 0;

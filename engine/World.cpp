@@ -260,7 +260,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
   const double t0 = omp_get_wtime();
   const double dt = settings_.time_step_s;
   auto& b = beads_;
-  const bool clamp = settings_.model.clamp_normal_force;
+  const LawOptions& options = settings_.model.options;
   const Eigen::Vector3d wall_spin(0, 0, drum_omega());
   double worst = 0;
   const std::size_t n = b.size();
@@ -317,7 +317,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
         }
       }
       for (int q = 0; q < count; q += kLanes)
-        worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, clamp, dt, b, packed, pairs_, coefficients_of,
+        worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, options, dt, b, packed, pairs_, coefficients_of,
                                                     touching + q, std::min(kLanes, count - q),
                                                     scratch.force.data() + q, scratch.torque.data() + q));
       int q = 0;
@@ -345,7 +345,7 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
   // angular velocity, rad/s (found once per step by the caller).
   const double dt = settings_.time_step_s;
   auto& b = beads_;
-  const bool clamp = settings_.model.clamp_normal_force;
+  const LawOptions& options = settings_.model.options;
   const double now = time_;
   double worst = 0;
   for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
@@ -392,7 +392,7 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
       m.velocity = b.v[i] + b.w[i].cross(-g.arm1 * g.normal) - wall_velocity;
       m.spin = b.w[i] - wall_spin;
       const ContactForces f =
-          evaluate_contact_laws<double>(rolling, cohesion, clamp, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
+          evaluate_contact_laws<double>(rolling, cohesion, options, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
       f_i += f.force_on_1;
       t_i += f.torque_on_1;
       if (hit.overlap > worst * 2.0 * b.radius[i]) worst = hit.overlap / (2.0 * b.radius[i]);

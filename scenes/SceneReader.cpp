@@ -274,7 +274,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
   // Contact model slots.
   if (const auto c = find_section(sources, "contact")) {
     c->allow_only({"rolling", "epsd_damping_ratio", "cdt_lever", "cdt_normal_force", "cdt_clamp", "cohesion",
-                   "cohesion_energy_density_j_m3", "clamp_normal_force"});
+                   "cohesion_energy_density_j_m3", "clamp_normal_force", "tangential_limit"});
     const std::string rolling = c->choice("rolling", {"constant_directional_torque", "epsd", "none"}, "constant_directional_torque");
     if (rolling != "constant_directional_torque") {
       for (const char* key : {"cdt_lever", "cdt_normal_force", "cdt_clamp"})
@@ -292,7 +292,10 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
     }
     const std::string coh = c->choice("cohesion", {"none", "sjkr"}, "none");
     if (coh == "sjkr") scene.model.cohesion = SimplifiedJkrCohesion{c->number("cohesion_energy_density_j_m3", 0, 1e9, false, false, "J/m^3")};
-    scene.model.clamp_normal_force = c->boolean("clamp_normal_force", false);
+    scene.model.options.clamp_normal_force = c->boolean("clamp_normal_force", false);
+    scene.model.options.tangential_limit = c->choice("tangential_limit", {"total_force", "spring_force"}, "total_force") == "spring_force"
+                                               ? TangentialLimit::SpringForce
+                                               : TangentialLimit::TotalForce;
   }
 
   // Drum.

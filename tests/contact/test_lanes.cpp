@@ -67,7 +67,7 @@ struct Outcome {
 };
 
 template <class Rolling, class Cohesion>
-Outcome one_at_a_time(const Rolling& rolling, const Cohesion& cohesion, bool clamp, const OneContact& k) {
+Outcome one_at_a_time(const Rolling& rolling, const Cohesion& cohesion, const LawOptions& clamp, const OneContact& k) {
   const ContactGeometry g = sphere_pair_geometry<double>(k.x1, k.x2, k.r1, k.r2);
   const RelativeMotion m = sphere_pair_motion<double>(g, k.v1, k.v2, k.w1, k.w2);
   Outcome o;
@@ -78,7 +78,7 @@ Outcome one_at_a_time(const Rolling& rolling, const Cohesion& cohesion, bool cla
 
 // Lanes [first, first + count) of the contacts; the spare lanes repeat the first.
 template <class Rolling, class Cohesion>
-std::vector<Outcome> in_lanes(const Rolling& rolling, const Cohesion& cohesion, bool clamp,
+std::vector<Outcome> in_lanes(const Rolling& rolling, const Cohesion& cohesion, const LawOptions& clamp,
                               const std::vector<OneContact>& all, int first, int count) {
   const auto pick = [&](int l) -> const OneContact& { return all[first + (l < count ? l : 0)]; };
   const auto lanes = [&](auto&& value) { return Lanes([&](int l) { return value(pick(l)); }); };
@@ -130,7 +130,7 @@ void expect_same(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const char*
 }
 
 template <class Rolling, class Cohesion>
-void check_every_lane(const Rolling& rolling, const Cohesion& cohesion, bool clamp, int* sliding_seen) {
+void check_every_lane(const Rolling& rolling, const Cohesion& cohesion, const LawOptions& clamp, int* sliding_seen) {
   const std::vector<OneContact> all = random_contacts(203, 7);  // 203: the last batch is partial
   for (int first = 0; first < static_cast<int>(all.size()); first += kLanes) {
     const int count = std::min<int>(kLanes, all.size() - first);
@@ -155,7 +155,8 @@ void check_every_lane(const Rolling& rolling, const Cohesion& cohesion, bool cla
 TEST(Lanes, EveryLawCombinationGivesTheBitsOfOneContactAtATime) {
   int sliding = 0;
   const SimplifiedJkrCohesion sjkr{2e5};
-  for (bool clamp : {false, true}) {
+  for (const LawOptions clamp : {LawOptions{false, TangentialLimit::TotalForce}, LawOptions{true, TangentialLimit::TotalForce},
+                                 LawOptions{false, TangentialLimit::SpringForce}, LawOptions{true, TangentialLimit::SpringForce}}) {
     check_every_lane(NoRollingResistance{}, NoCohesion{}, clamp, &sliding);
     check_every_lane(ConstantDirectionalTorque{}, NoCohesion{}, clamp, &sliding);
     check_every_lane(ConstantDirectionalTorque{false, CdtLever::EffectiveRadius, true}, NoCohesion{}, clamp, &sliding);
@@ -165,7 +166,7 @@ TEST(Lanes, EveryLawCombinationGivesTheBitsOfOneContactAtATime) {
   }
   // The random contacts reach both sides of the Coulomb limit.
   EXPECT_GT(sliding, 100);
-  EXPECT_LT(sliding, 12 * 203 - 100);
+  EXPECT_LT(sliding, 24 * 203 - 200);
 }
 
 TEST(Lanes, SelectAndAnyWorkLaneByLane) {

@@ -233,6 +233,9 @@ std::vector<Case> cases() {
                          {"fill"}));
   c.push_back(scene_edit("no_rotation", "rotation section missing", "rotation: {speed_rpm: 15}\n", "", {"rotation"}));
   c.push_back(scene_edit("no_duration", "duration section missing", "duration: {revolutions: 1}\n", "", {"duration"}));
+  c.push_back(scene_edit("unknown_tangential_limit", "contact.tangential_limit naming no rule", "duration: {revolutions: 1}\n",
+                         "duration: {revolutions: 1}\ncontact: {tangential_limit: spring}\n",
+                         {"contact.tangential_limit", "total_force", "spring_force"}));
   c.push_back(scene_edit("unknown_index_class", "index_class naming no class", "duration: {revolutions: 1}\n",
                          "duration: {revolutions: 1}\nindex_class: medium\n", {"index_class", "medium"}));
   c.push_back(scene_edit("include_missing", "include of a missing file", "name: bad\n", "name: bad\ninclude: nowhere.yaml\n",
