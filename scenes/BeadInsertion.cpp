@@ -72,9 +72,7 @@ std::vector<BeadSpec> beads_from_snapshot(const Scene& scene, const std::vector<
            " rad) does not put the baffles where the scene starts them (a multiple of " + std::to_string(pitch) + " rad)");
   }
   std::vector<int> to_scene(start.classes.size(), -1);
-  for (std::size_t k = 0; k < start.classes.size(); ++k)
-    for (std::size_t c = 0; c < scene.classes.size(); ++c)
-      if (scene.classes[c].name == start.classes[k].name) to_scene[k] = static_cast<int>(c);
+  for (std::size_t k = 0; k < start.classes.size(); ++k) to_scene[k] = scene.class_index(start.classes[k].name);
   std::vector<BeadSpec> beads(start.size());
   for (std::size_t n = 0; n < start.size(); ++n) {
     const std::string which = "bead id " + std::to_string(start.id[n]) + " (bead row " + std::to_string(n + 1) + ")";

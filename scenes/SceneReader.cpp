@@ -168,6 +168,12 @@ int Scene::material_index(const std::string& name) const {
   return -1;
 }
 
+int Scene::class_index(const std::string& name) const {
+  for (std::size_t k = 0; k < classes.size(); ++k)
+    if (classes[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
 namespace {
 
 struct Source {
@@ -419,8 +425,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
       std::string names;
       for (const auto& bc : scene.classes) names += (names.empty() ? "" : ", ") + bc.name;
       for (std::size_t k = 0; k < start.classes.size(); ++k) {
-        for (std::size_t c = 0; c < scene.classes.size(); ++c)
-          if (scene.classes[c].name == start.classes[k].name) to_scene[k] = static_cast<int>(c);
+        to_scene[k] = scene.class_index(start.classes[k].name);
         if (to_scene[k] < 0)
           f.fail("from_snapshot", "the snapshot's class '" + start.classes[k].name + "' is not a class of the scene (" + names + ")");
       }

@@ -127,6 +127,7 @@ struct Scene {
   std::string resolved_text;         // the scene as read, includes merged (for the run folder)
 
   int material_index(const std::string& name) const;  // -1 if unknown
+  int class_index(const std::string& name) const;     // -1 if unknown
 };
 
 }  // namespace tumble
