@@ -89,10 +89,15 @@ TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion&
     pairs.tangential_spring[kl] = at(history.tangential_spring, l);
     if constexpr (keeps_rolling_spring<Rolling>) pairs.rolling_spring[kl] = at(history.rolling_spring, l);
     pairs.touching[kl] = 1;
+    // The force is written twice from registers: reading it back from the second-side slot
+    // (a store to a random, often uncached, place) made the core wait for that store to reach
+    // the cache (a wide store forwards badly to a narrower load), about 18 % of the paper
+    // bed's step on an AMD EPYC (perf annotate, 17 December).
+    const Eigen::Vector3d force_on_i = at(f.force_on_1, l);
     auto& second = pairs.second_side[pairs.second_slot[kl]];
-    second.force_on_i = at(f.force_on_1, l);
+    second.force_on_i = force_on_i;
     second.torque_on_j = at(f.torque_on_2, l);
-    force_on_first[l] = second.force_on_i;
+    force_on_first[l] = force_on_i;
     torque_on_first[l] = at(f.torque_on_1, l);
     worst = std::max(worst, static_cast<double>(ratio[l]));
   }
