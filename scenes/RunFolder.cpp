@@ -131,7 +131,6 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
     t << "time step " << sim.time_step().time_step_s << " s (Rayleigh " << sim.time_step().rayleigh_s << " s, Hertz contact time "
       << sim.time_step().hertz_time_s << " s), skin " << scene.skin_m * 1e3 << " mm, threads " << omp_get_max_threads();
     log.line(t.str());
-    for (const auto& warn : sim.time_step().warnings) log.line("warning: " + warn);
     for (const auto& warn : sim.warnings()) log.line("warning: " + warn);
   }
 

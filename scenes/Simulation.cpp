@@ -103,6 +103,7 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
   use_fixed_mmap_threshold();  // large blocks go back to the system when freed (engine/LargeBlockPolicy.hpp)
   DrumBodies d = drum_bodies(scene_);
   dt_ = choose_time_step(scene_);
+  warnings_ = dt_.warnings;
   counts_ = bead_counts(scene_);
   WorldSettings ws;
   ws.time_step_s = dt_.time_step_s;

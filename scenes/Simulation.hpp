@@ -42,9 +42,10 @@ class Simulation {
   const World& world() const { return *world_; }
   const Scene& scene() const { return scene_; }
   const TimeStepChoice& time_step() const { return dt_; }
-  // What the scene's bodies made the engine do other than asked (tumble run logs them): a
-  // baffle that is not a closed convex polyhedron is taken as the convex hull of its vertices,
-  // through Bullet's GJK/EPA at every step.
+  // Every warning of the set-up, in one list (tumble run logs them): the time step's
+  // (time_step().warnings, first), then what the scene's bodies made the engine do other than
+  // asked: a baffle that is not a closed convex polyhedron is taken as the convex hull of its
+  // vertices, through Bullet's GJK/EPA at every step.
   const std::vector<std::string>& warnings() const { return warnings_; }
   const std::vector<std::int64_t>& counts() const { return counts_; }
 

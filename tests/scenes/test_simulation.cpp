@@ -43,6 +43,24 @@ TEST(TimeStep, FixedStepAboveRayleighIsRefusedUnlessForced) {
   EXPECT_NO_THROW(choose_time_step(s));
 }
 
+TEST(TimeStep, AStepAboveOneTwentiethOfTheHertzTimeIsWarnedInTheSimulationsOneList) {
+  // Below 1/20 of the Hertz time at the fall speed across the drum no warning; above it one,
+  // and the Simulation's list of set-up warnings carries it.
+  Scene s = read_scene(kScenes + "/quickstart.yaml");
+  const double hertz = choose_time_step(s).hertz_time_s;
+  s.time_step.fixed_s = hertz / 40;
+  EXPECT_TRUE(choose_time_step(s).warnings.empty());
+  s.time_step.fixed_s = hertz / 10;
+  s.time_step.force = true;  // may be above the Rayleigh bound
+  const TimeStepChoice c = choose_time_step(s);
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("Hertz contact time"), std::string::npos) << c.warnings[0];
+  s.fill.ratio = 0.02;  // few beads: only the set-up matters here
+  const Simulation sim(s);
+  ASSERT_EQ(sim.warnings().size(), 1u);
+  EXPECT_EQ(sim.warnings()[0], c.warnings[0]);
+}
+
 TEST(Insertion, SameSeedSameBedOtherSeedOther) {
   const Scene s = read_scene(kScenes + "/quickstart.yaml");
   const auto a = insert_beads(s, {}), b = insert_beads(s, {});
@@ -160,7 +178,7 @@ TEST(Baffles, ShippedBafflesAreExactHullsAndANonConvexOneIsNamedInAWarning) {
         EXPECT_TRUE(sim.world().wall_exact_hull(b)) << sim.world().wall_bodies()[b].name;
       }
     EXPECT_EQ(hulls, 8);
-    EXPECT_TRUE(sim.warnings().empty());
+    for (const auto& w : sim.warnings()) EXPECT_EQ(w.find("baffle"), std::string::npos) << w;
   }
   // An L-shaped baffle (two boxes side by side sharing a face, concave at the inner corner),
   // written as OBJ: loaded, taken through GJK, and named in the warning.
@@ -180,9 +198,13 @@ TEST(Baffles, ShippedBafflesAreExactHullsAndANonConvexOneIsNamedInAWarning) {
     f << "f 7 8 9\nf 7 9 10\nf 7 10 12\nf 10 11 12\n";  // top cap (z = 20)
   }
   Simulation sim(shipped_8lb_scene(path));
-  ASSERT_EQ(sim.warnings().size(), 1u);
-  EXPECT_NE(sim.warnings()[0].find("l_baffle"), std::string::npos) << sim.warnings()[0];
-  EXPECT_NE(sim.warnings()[0].find("GJK"), std::string::npos) << sim.warnings()[0];
+  ASSERT_FALSE(sim.warnings().empty());
+  const std::string& w = sim.warnings().back();  // the bodies' warnings come after the time step's
+  EXPECT_NE(w.find("l_baffle"), std::string::npos) << w;
+  EXPECT_NE(w.find("GJK"), std::string::npos) << w;
+  int about_baffles = 0;
+  for (const auto& x : sim.warnings()) about_baffles += x.find("baffle") != std::string::npos;
+  EXPECT_EQ(about_baffles, 1);
   std::remove(path.c_str());
 }
 
