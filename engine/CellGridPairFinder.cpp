@@ -60,6 +60,13 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
   }
   for (std::size_t e = n; e < padded; ++e) sx_[e] = sy_[e] = sz_[e] = sr_[e] = 0;
 
+  // Each pair is tested once: by the bead that comes first in cell order, which scans forward
+  // only, over the rest of its own row's run and the 4 neighbour rows after it (z, y + 1),
+  // (z + 1, y - 1 .. y + 1). The rows before hold partners that come first and find it.
+  // The pairs come out grouped by that bead; a stable counting sort by the smaller bead index
+  // and a sort of each bead's partners give the list in (i, j) order.
+  constexpr int kForwardRows = 4;
+  constexpr int kRowDy[kForwardRows] = {1, -1, 0, 1}, kRowDz[kForwardRows] = {0, 1, 1, 1};
 #pragma omp parallel
   {
 #pragma omp single
@@ -79,40 +86,52 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
       return v;
     };
 #pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
+    for (int s = 0; s < n; ++s) {
+      const int i = cell_beads_[s];
       const int cx = coord(x[i], 0), cy = coord(x[i], 1), cz = coord(x[i], 2);
-      const Lanes xi(x[i].x()), yi(x[i].y()), zi(x[i].z()), ri(radius[i]), lane_skin(skin);
+      const Lanes xi(sx_[s]), yi(sy_[s]), zi(sz_[s]), ri(sr_[s]), lane_skin(skin);
+      const int x0 = std::max(cx - kSplit, 0), x1 = std::min(cx + kSplit, dim[0] - 1);
+      // One contiguous run of cell order: the 2 kSplit + 1 cells in x of a row, from e0.
       int found = 0;  // partners of i in partners[0, found)
-      for (int dz = -1; dz <= 1; ++dz) {
-        const int z = cz + dz;
-        if (z < 0 || z >= dim[2]) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
-          const int y = cy + dy;
-          if (y < 0 || y >= dim[1]) continue;
-          // The 2 kSplit + 1 cells in x of this row are contiguous in cell order: one run.
-          const int x0 = std::max(cx - kSplit, 0), x1 = std::min(cx + kSplit, dim[0] - 1);
-          const int row = (z * dim[1] + y) * dim[0];
-          const int e0 = cell_start_[row + x0], e1 = cell_start_[row + x1 + 1];
-          if (partners.size() < static_cast<std::size_t>(found + (e1 - e0) + kLanes))
-            partners.resize(2 * (found + (e1 - e0) + kLanes));
-          for (int e = e0; e < e1; e += kLanes) {
-            // The one distance test (contact/SpherePair.hpp), within the run; and j > i.
-            const LaneMask hit = spheres_within(xi - load(sx_, e), yi - load(sy_, e), zi - load(sz_, e),
-                                                (ri + load(sr_, e)) + lane_skin) &&
-                                 (lane_index < Lanes(static_cast<double>(e1 - e)));
-            // Branch-free compaction: a hit is rare and unpredictable.
-            for (int l = 0; l < kLanes; ++l) {
-              const int j = cell_beads_[e + l];
-              partners[found] = j;
-              found += static_cast<int>(hit.bits[l] & 1) & static_cast<int>(j > i);
-            }
+      const auto scan = [&](int e0, int e1) {
+        if (partners.size() < static_cast<std::size_t>(found + std::max(0, e1 - e0) + kLanes))
+          partners.resize(2 * (found + std::max(0, e1 - e0) + kLanes));
+        for (int e = e0; e < e1; e += kLanes) {
+          // The one distance test (contact/SpherePair.hpp), within the run.
+          const LaneMask hit = spheres_within(xi - load(sx_, e), yi - load(sy_, e), zi - load(sz_, e),
+                                              (ri + load(sr_, e)) + lane_skin) &&
+                               (lane_index < Lanes(static_cast<double>(e1 - e)));
+          // Branch-free compaction: a hit is rare and unpredictable.
+          for (int l = 0; l < kLanes; ++l) {
+            partners[found] = cell_beads_[e + l];
+            found += static_cast<int>(hit.bits[l] & 1);
           }
         }
+      };
+      scan(s + 1, cell_start_[(cz * dim[1] + cy) * dim[0] + x1 + 1]);
+      for (int r = 0; r < kForwardRows; ++r) {
+        const int y = cy + kRowDy[r], z = cz + kRowDz[r];
+        if (y < 0 || y >= dim[1] || z >= dim[2]) continue;
+        const int row = (z * dim[1] + y) * dim[0];
+        scan(cell_start_[row + x0], cell_start_[row + x1 + 1]);
       }
-      std::sort(partners.begin(), partners.begin() + found);
-      for (int f = 0; f < found; ++f) mine.emplace_back(i, partners[f]);
+      for (int f = 0; f < found; ++f) mine.emplace_back(std::min(i, partners[f]), std::max(i, partners[f]));
     }
-    join_in_thread_order([&](int t) -> const auto& { return thread_pairs_[t]; }, pairs, join_offset_);
+    join_in_thread_order([&](int t) -> const auto& { return thread_pairs_[t]; }, found_, join_offset_);
+  }
+  // In (i, j) order: stable by i, then each bead's partners sorted.
+  counting_sort(
+      found_.size(), static_cast<std::size_t>(n), [&](std::ptrdiff_t k) { return found_[k].first; }, pair_start_,
+      pair_slot_, sort_scratch_);
+  pairs.resize(found_.size());
+  const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(found_.size());
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t k = 0; k < m; ++k) pairs[pair_slot_[k]] = found_[k];
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i)
+      std::sort(pairs.begin() + pair_start_[i], pairs.begin() + pair_start_[i + 1]);
   }
 }
 
