@@ -91,8 +91,9 @@ TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion&
     pairs.touching[kl] = 1;
     // The force is written twice from registers: reading it back from the second-side slot
     // (a store to a random, often uncached, place) made the core wait for that store to reach
-    // the cache (a wide store forwards badly to a narrower load), about 18 % of the paper
-    // bed's step on an AMD EPYC (perf annotate, 17 December).
+    // the cache (a wide store forwards badly to a narrower load). On an AMD EPYC those loads
+    // held 31 % of the force function's perf samples; the step gained 3-4 % (drum200,
+    // docs/performance.md, 17 December).
     const Eigen::Vector3d force_on_i = at(f.force_on_1, l);
     auto& second = pairs.second_side[pairs.second_slot[kl]];
     second.force_on_i = force_on_i;
