@@ -39,6 +39,13 @@ constexpr int kWallGroup = 2;
 // finds lets the next rebuilds skip the bead (see rebuild).
 constexpr double kLookAhead = 8.0;
 
+// A bound of how far any point within `reach` of the body frame's origin moved when the body
+// went from pose a to pose b, m: |(R_b - R_a) p + t_b - t_a| <= |R_b - R_a| reach + |t_b - t_a|,
+// with the Frobenius norm (at least the spectral one, and free of cancellation at small angles).
+double largest_point_move(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double reach) {
+  return (b.linear() - a.linear()).norm() * reach + (b.translation() - a.translation()).norm();
+}
+
 struct ProxyTag {
   bool wall = false;
   int index = 0;
@@ -57,6 +64,10 @@ struct Wall {
   Eigen::Isometry3d body_to_world = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_to_body = Eigen::Isometry3d::Identity();
   double reach = 0;
+  // Clearance bookkeeping (see rebuild): where the body was at the last list build, and a
+  // bound of the path its points have moved over all list builds, m.
+  Eigen::Isometry3d at_rebuild = Eigen::Isometry3d::Identity();
+  double travel = 0;
   bool exact_hull = false;  // a closed convex hull, its prisms oriented outwards
 };
 
@@ -212,12 +223,11 @@ struct BulletContactFinder::Impl {
   std::vector<WallPart> parts;
   std::vector<std::size_t> pair_offset, triangle_offset;  // per thread, where its part starts
   CellGridPairFinder grid;
-  struct Clearance {
-    float distance = 0;  // m, a lower bound at rebuild number `rebuild`
-    std::int32_t rebuild = 0;
-  };
-  std::vector<Clearance> clearance;  // per (bead, wall body): see rebuild
-  std::int32_t rebuild_count = 0;
+  // Per (bead, wall body): a lower bound of the distance from the bead's centre to the body at
+  // an earlier list build, plus the bead's and the body's travel then, m (see rebuild).
+  std::vector<double> clearance;
+  std::vector<double> bead_travel;             // per bead: the sum of its moves between list builds, m
+  std::vector<Eigen::Vector3d> x_at_rebuild;   // per bead: its centre at the last list build
   std::vector<std::pair<btVector3, btVector3>> wall_boxes;
 
   ~Impl() {
@@ -301,6 +311,33 @@ void BulletContactFinder::reset_beads() {
   impl_->bead_proxies.clear();
   impl_->bead_tags.clear();
   impl_->clearance.clear();  // bead indices change: no bound is known
+  impl_->bead_travel.clear();
+  impl_->x_at_rebuild.clear();
+}
+
+void BulletContactFinder::permute_beads(const std::vector<int>& order) {
+  Impl& m = *impl_;
+  const std::size_t n = order.size(), bodies = m.walls.size();
+  const bool known = m.x_at_rebuild.size() == n && m.bead_travel.size() == n && m.clearance.size() == n * bodies;
+  for (auto* p : m.bead_proxies) m.broadphase.destroyProxy(p, &m.dispatcher);
+  m.bead_proxies.clear();
+  m.bead_tags.clear();
+  if (!known) {
+    reset_beads();
+    return;
+  }
+  std::vector<double> clearance(n * bodies), travel(n);
+  std::vector<Eigen::Vector3d> x(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t old = static_cast<std::size_t>(order[k]);
+    std::copy_n(m.clearance.begin() + static_cast<std::ptrdiff_t>(old * bodies), bodies,
+                clearance.begin() + static_cast<std::ptrdiff_t>(k * bodies));
+    travel[k] = m.bead_travel[old];
+    x[k] = m.x_at_rebuild[old];
+  }
+  m.clearance.swap(clearance);
+  m.bead_travel.swap(travel);
+  m.x_at_rebuild.swap(x);
 }
 
 void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
@@ -369,25 +406,43 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
   // the triangles within the skin. Each thread appends to its own buffers over a contiguous
   // run of the candidates (beads, for the grid), and the buffers are joined in thread order,
   // so the lists come out sorted by (bead, body) whatever the thread count.
-  ++m.rebuild_count;
-  if (m.clearance.size() != n * m.walls.size()) m.clearance.assign(n * m.walls.size(), Impl::Clearance{});
+  // Clearance: a query that looks further than the reach leaves a lower bound of the distance
+  // from the bead's centre to the body. Since then the distance has shrunk by at most the
+  // bead's travel (the sum of its moves between list builds bounds its displacement) plus the
+  // body's (the most any of its points moved). While the bound minus both travels stays above
+  // the reach, nothing of the body is within the skin and the query is skipped: the lists are
+  // those every query would give. A bead of the resting bed moves microns per build, so most
+  // are not queried again for many builds.
+  const std::size_t bodies = m.walls.size();
+  if (m.x_at_rebuild.size() != n || m.bead_travel.size() != n || m.clearance.size() != n * bodies) {
+    m.x_at_rebuild = x;
+    m.bead_travel.assign(n, 0.0);
+    m.clearance.assign(n * bodies, -std::numeric_limits<double>::infinity());
+  } else {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      m.bead_travel[i] += (x[i] - m.x_at_rebuild[i]).norm();
+      m.x_at_rebuild[i] = x[i];
+    }
+  }
+  for (auto& w : m.walls) {
+    w->travel += largest_point_move(w->at_rebuild, w->body_to_world, w->reach);
+    w->at_rebuild = w->body_to_world;
+  }
   // Keeps (bead, body) with its triangles appended to part.triangles, or drops it.
   const auto narrow = [&](int bead, int body, Impl::WallPart& part) {
     const Wall& w = *m.walls[body];
-    // Clearance: a lower bound of the distance from the bead's centre to this body, from an
-    // earlier query that looked further. Between two rebuilds bead and wall move less than
-    // a skin each (the rebuild rule), so it shrinks by 2 skins per rebuild; while it stays
-    // above the reach, nothing of the body can be within the skin and the query is skipped.
-    Impl::Clearance& clear = m.clearance[static_cast<std::size_t>(bead) * m.walls.size() + body];
+    double& clear = m.clearance[static_cast<std::size_t>(bead) * bodies + body];
     const double reach = radius[bead] + skin;
-    if (clear.distance - 2 * skin * (m.rebuild_count - clear.rebuild) > reach) return;
+    const double travel = m.bead_travel[bead] + w.travel;
+    if (clear - travel > reach) return;
     bool keep = false;
     if (w.shape == WallShape::ConvexHull) {
       WallHits hits;
       const double look_gap = skin + kLookAhead * skin;
       gjk_contact(w, transformed(w.world_to_body, x[bead]), radius[bead], look_gap, hits);  // Bullet finds the candidates
       const double centre_distance = hits.count > 0 ? radius[bead] - hits.hit[0].overlap : radius[bead] + look_gap;
-      clear.distance = static_cast<float>(0.999 * centre_distance);
+      clear = 0.999 * centre_distance + travel;
       keep = hits.count > 0 && -hits.hit[0].overlap < skin;
     } else {
       const Eigen::Vector3d p = transformed(w.world_to_body, x[bead]);
@@ -396,15 +451,13 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
       const btVector3 e(look, look, look);
       static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
       // Nothing within the query box (an AABB of half-width look): at least look away.
-      clear.distance = static_cast<float>(0.999 * std::min(look, std::sqrt(near.min_distance2)));
+      clear = 0.999 * std::min(look, std::sqrt(near.min_distance2)) + travel;
       keep = near.added > 0;
     }
-    clear.rebuild = m.rebuild_count;
     if (!keep) return;
     part.pair.emplace_back(bead, body);
     part.triangle_end.push_back(static_cast<int>(part.triangles.size()));
   };
-  const std::size_t bodies = m.walls.size();
 #pragma omp parallel
   {
 #pragma omp single

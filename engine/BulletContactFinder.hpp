@@ -93,6 +93,9 @@ class BulletContactFinder {
                std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls);
   // Drops all bead proxies (after beads were removed); the next rebuild recreates them.
   void reset_beads();
+  // The beads were put in a new order (order[k]: the old index of new bead k): keeps what the
+  // finder knows of each bead (its wall clearances) under the new index, and drops the proxies.
+  void permute_beads(const std::vector<int>& order);
 
   // Contacts (overlap > -max_gap) of a sphere with one wall body, searching the whole body.
   // Thread-safe.

@@ -197,7 +197,7 @@ void World::reorder_beads(const std::vector<int>& order) {
   beads_.permute(order);
   remap_beads(pairs_, map);
   remap_beads(walls_, map);
-  finder_->reset_beads();
+  finder_->permute_beads(order);
   x_at_build_.clear();     // the next detect() builds the lists anew ...
   rebuild_needed_ = true;  // ... as the per-bead CSR offsets are stale
 }

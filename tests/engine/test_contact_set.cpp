@@ -197,3 +197,67 @@ TEST(PairFinders, WallCandidatesAndTheirTrianglesDoNotDependOnTheThreadCount) {
     EXPECT_EQ(walls[t].triangle_start, walls[0].triangle_start) << threads[t] << " threads";
   }
 }
+
+TEST(PairFinders, WallClearancesGiveTheListsOfAFreshFinderWhileBeadsAndWallsMoveFar) {
+  // A finder kept over many list builds skips the wall queries that its clearances rule out.
+  // The skip must never change the lists: after each build they equal those of a fresh
+  // finder (no clearance known) at the same positions. Beads drift by up to 3 skins between
+  // builds (more than the rebuild rule allows, so a bound counted in builds would miss
+  // contacts), a few jump across the cloud, the walls turn about an axis off their centre, and
+  // the beads are put in a new order halfway through.
+  std::vector<Eigen::Vector3d> x;
+  std::vector<double> r;
+  random_cloud(5, x, r);
+  const double skin = 3e-4;
+  ContactFinderSettings s;
+  s.bead_pairs = BeadPairMethod::CellGrid;
+  s.skin_m = skin;
+  const TriangleMesh shell = cylinder_mesh(0.021, 0.012, 64), box = box_mesh(0.0065);
+  const TriangleMesh plate = plate_mesh(1e-3, 0.015, 0.005);
+  const auto add_walls = [&](BulletContactFinder& f) {
+    f.add_wall(shell, WallShape::TriangleMesh);
+    f.add_wall(box, WallShape::TriangleMesh);
+    f.add_wall(plate, WallShape::ConvexHull);
+  };
+  BulletContactFinder kept(s);
+  add_walls(kept);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::size_t skipped_builds_with_contacts = 0;
+  for (int build = 0; build < 40; ++build) {
+    const double angle = 0.02 * build;  // the walls turn about the z axis through (4, 0) mm
+    Eigen::Isometry3d pose = Eigen::Translation3d(0.004, 0, 0) * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) *
+                             Eigen::Translation3d(-0.004, 0, 0);
+    for (int b = 0; b < 3; ++b) kept.set_wall_transform(b, pose);
+    if (build == 20) {  // a new bead order: reversed
+      std::vector<int> order(x.size());
+      for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(order.size() - 1 - k);
+      std::reverse(x.begin(), x.end());
+      std::reverse(r.begin(), r.end());
+      kept.permute_beads(order);
+    }
+    std::vector<std::pair<int, int>> pairs_kept, pairs_fresh;
+    WallCandidates walls_kept, walls_fresh;
+    kept.rebuild(x, r, pairs_kept, walls_kept);
+    BulletContactFinder fresh(s);
+    add_walls(fresh);
+    for (int b = 0; b < 3; ++b) fresh.set_wall_transform(b, pose);
+    fresh.rebuild(x, r, pairs_fresh, walls_fresh);
+    ASSERT_EQ(walls_kept.pair, walls_fresh.pair) << "build " << build;
+    ASSERT_EQ(walls_kept.triangles, walls_fresh.triangles) << "build " << build;
+    ASSERT_EQ(walls_kept.triangle_start, walls_fresh.triangle_start) << "build " << build;
+    ASSERT_EQ(pairs_kept, pairs_fresh) << "build " << build;
+    if (!walls_fresh.pair.empty()) ++skipped_builds_with_contacts;
+    // Drift: every bead up to 3 skins toward the axis's outside (toward the shell), 1 in 100
+    // jumps anywhere in the cloud.
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const Eigen::Vector3d radial(x[i].x(), x[i].y(), 0);
+      const double step = 3 * skin * (0.5 + 0.5 * u(rng));
+      if (radial.norm() > 1e-9) x[i] += step * radial.normalized();
+      x[i].z() += skin * u(rng);
+      if (x[i].head<2>().norm() > 0.019) x[i].head<2>() *= 0.5;  // back inside the shell
+      if (rng() % 100 == 0) x[i] = Eigen::Vector3d(0.02 * u(rng), 0.02 * u(rng), 0.006 * u(rng));
+    }
+  }
+  EXPECT_EQ(skipped_builds_with_contacts, 40u);
+}
