@@ -13,33 +13,48 @@
 
 namespace tumble {
 
+CellLayout::CellLayout(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius, double skin) {
+  if (x.empty()) return;
+  Eigen::Vector3d hi = x[0];
+  lo = x[0];
+  double r_max = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    lo = lo.cwiseMin(x[i]);
+    hi = hi.cwiseMax(x[i]);
+    r_max = std::max(r_max, radius[i]);
+  }
+  // The finer x cells cut the row scanned from 3 cutoffs to 2 + 1/kSplit at no cost in runs.
+  cutoff = 2 * r_max + skin;
+  cell[0] = cutoff / kSplit, cell[1] = cutoff, cell[2] = cutoff;
+  for (int k = 0; k < 3; ++k) dim[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo[k]) / cell[k])) + 1);
+}
+
+std::vector<int> CellGridPairFinder::cell_order(const std::vector<Eigen::Vector3d>& x,
+                                                const std::vector<double>& radius, double skin) {
+  const std::size_t n = x.size();
+  const CellLayout grid(x, radius, skin);
+  std::vector<int> cell(n), start, slot, scratch, order(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) cell[i] = grid.id(x[i]);
+  counting_sort(
+      n, static_cast<std::size_t>(grid.cells()), [&](std::ptrdiff_t i) { return cell[i]; }, start, slot, scratch);
+  for (std::size_t i = 0; i < n; ++i) order[slot[i]] = static_cast<int>(i);
+  return order;
+}
+
 void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius, double skin,
                               std::vector<std::pair<int, int>>& pairs) {
   pairs.clear();
   const int n = static_cast<int>(x.size());
   if (n == 0) return;
-  Eigen::Vector3d lo = x[0], hi = x[0];
-  double r_max = 0;
-  for (int i = 0; i < n; ++i) {
-    lo = lo.cwiseMin(x[i]);
-    hi = hi.cwiseMax(x[i]);
-    r_max = std::max(r_max, radius[i]);
-  }
-  // Cells of the cutoff (largest diameter + skin) in y and z, and kSplit times finer in x: a
-  // row of neighbours is contiguous in cell order whatever its cells' width, so the finer x
-  // cells cut the row scanned from 3 cutoffs to 2 + 1/kSplit at no cost in runs.
-  constexpr int kSplit = 4;
-  const double cutoff = 2 * r_max + skin;
-  const double cell[3] = {cutoff / kSplit, cutoff, cutoff};
-  int dim[3];
-  for (int k = 0; k < 3; ++k) dim[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo[k]) / cell[k])) + 1);
-  const long long cells = static_cast<long long>(dim[0]) * dim[1] * dim[2];
-  const auto coord = [&](const Eigen::Vector3d& p, int k) {
-    return std::min(dim[k] - 1, static_cast<int>((p[k] - lo[k]) / cell[k]));
-  };
+  const CellLayout grid(x, radius, skin);
+  constexpr int kSplit = CellLayout::kSplit;
+  const int* dim = grid.dim;
+  const long long cells = grid.cells();
+  const auto coord = [&](const Eigen::Vector3d& p, int k) { return grid.coord(p, k); };
   cell_of_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) cell_of_[i] = (coord(x[i], 2) * dim[1] + coord(x[i], 1)) * dim[0] + coord(x[i], 0);
+  for (int i = 0; i < n; ++i) cell_of_[i] = grid.id(x[i]);
   // Beads in increasing order per cell (a stable sort).
   counting_sort(
       static_cast<std::size_t>(n), static_cast<std::size_t>(cells), [&](std::ptrdiff_t i) { return cell_of_[i]; },

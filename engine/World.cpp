@@ -1,5 +1,7 @@
 #include "engine/World.hpp"
 
+#include "engine/CellGridPairFinder.hpp"
+
 #include "contact/EffectiveProperties.hpp"
 #include "engine/PairBatch.hpp"
 
@@ -8,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
@@ -163,26 +164,7 @@ void World::detect() {
 }
 
 std::vector<int> World::cell_order() const {
-  const auto& b = beads_;
-  const std::size_t n = b.size();
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  if (n == 0) return order;
-  Eigen::Vector3d lo = b.x[0];
-  double r_max = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    lo = lo.cwiseMin(b.x[i]);
-    r_max = std::max(r_max, b.radius[i]);
-  }
-  const double cell = 2 * r_max + settings_.finder.skin_m;
-  std::vector<std::uint64_t> key(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d c = (b.x[i] - lo) / cell;
-    key[i] = (static_cast<std::uint64_t>(c.y()) << 42) | (static_cast<std::uint64_t>(c.x()) << 21) |
-             static_cast<std::uint64_t>(c.z());
-  }
-  std::stable_sort(order.begin(), order.end(), [&](int p, int q) { return key[p] < key[q]; });
-  return order;
+  return CellGridPairFinder::cell_order(beads_.x, beads_.radius, settings_.finder.skin_m);
 }
 
 void World::reorder_beads(const std::vector<int>& order) {

@@ -119,8 +119,8 @@ class World {
   // contact and its history. The engine does this itself by grid cell (settings); public for
   // benchmarks that measure what memory order costs.
   void reorder_beads(const std::vector<int>& order);
-  // The beads' order by grid cell of the contact search (cells of the largest diameter plus
-  // the skin; depth fastest, then x, then y), ties by index.
+  // The beads' order by cell of the contact search's grid (CellGridPairFinder::cell_order),
+  // ties by index: the order the grid scans them, so its rows are runs of consecutive beads.
   std::vector<int> cell_order() const;
 
   // Checkpoints: the full dynamic state. import_state needs a World built the same way

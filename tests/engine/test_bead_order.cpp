@@ -2,6 +2,7 @@
 // reorder_every_rebuilds list builds) changes nothing but the order of sums: every contact
 // and its history follow their beads, with the spring negated when the two beads swap roles.
 #include "TestWorlds.hpp"
+#include "engine/CellGridPairFinder.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -70,4 +71,20 @@ TEST(BeadOrder, CellOrderIsAPermutationAndReorderRejectsOthers) {
   order[0] = order[1];
   EXPECT_THROW(w.reorder_beads(order), std::invalid_argument);
   EXPECT_THROW(w.reorder_beads({0, 1}), std::invalid_argument);
+}
+
+TEST(BeadOrder, AfterACellReorderTheBeadsAreInTheGridsScanOrder) {
+  // The engine's reorder uses the pair grid's own cell order, so right after it the grid scans
+  // the beads as 0, 1, 2, ...: its neighbour rows are runs of consecutive beads.
+  World w = make_bed();
+  for (int s = 0; s < 50; ++s) ASSERT_FALSE(w.step());
+  std::vector<int> identity(w.beads().size());
+  std::iota(identity.begin(), identity.end(), 0);
+  ASSERT_NE(w.cell_order(), identity);  // the insertion order is not the cell order
+  w.reorder_beads(w.cell_order());
+  EXPECT_EQ(w.cell_order(), identity);
+  // And the order is by the grid's cell id, ties by index.
+  const BeadState& b = w.beads();
+  const CellLayout grid(b.x, b.radius, w.settings().finder.skin_m);
+  for (std::size_t k = 1; k < b.size(); ++k) ASSERT_LE(grid.id(b.x[k - 1]), grid.id(b.x[k])) << k;
 }

@@ -25,9 +25,9 @@ namespace {
 // per compiler; the clang one is from the sanitized build (scripts/check-sanitized.sh, the
 // same test in build-check/tests/test_scenes).
 #if defined(__clang__)
-constexpr std::uint64_t kRecordedPositionHash = 0xd38d46f445b335f4ull;  // clang 14, -O1, ASan + UBSan (face points by projection)
+constexpr std::uint64_t kRecordedPositionHash = 0x0fea19023d65ddb6ull;  // clang 14, -O1, ASan + UBSan (beads in the grid's cell order)
 #else
-constexpr std::uint64_t kRecordedPositionHash = 0xca7440e07e0fe114ull;  // gcc 12, -O3: face points by projection (prism test)
+constexpr std::uint64_t kRecordedPositionHash = 0x010f7bdf81fe25b8ull;  // gcc 12, -O3: beads in the grid's cell order
 #endif
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
