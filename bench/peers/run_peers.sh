@@ -2,24 +2,27 @@
 # Side-by-side throughput of Tumble (build/bench/bench_engine) and LIGGGHTS 3.8 (Debian package
 # `liggghts`) on one benchmark scene, alternating A B A B so that machine noise hits both alike.
 #
-# Usage: bench/peers/run_peers.sh [SCENE] [--steps N] [--runs R] [--cores 1,2] [--seed S]
+# Usage: bench/peers/run_peers.sh [SCENE] [--steps N] [--runs R] [--cores 1,2] [--seed S] [--skin-mm K]
 #   SCENE: drum100 (default), drum200, paper8_0B, paper8_8LB
 #   --steps N  measured rotating steps per run (default 20000); --runs R runs per code and
 #   core count (default 3). Each run settles the bed afresh (not timed) and times N steps.
-# Writes the ratio table to stdout and bench/peers/results/<scene>-<date>.md; raw logs in
-# bench/peers/work/<scene>/logs/.
+#   --skin-mm K  the neighbour skin of both codes (default: the scene's, 0.3 mm, as the decks'):
+#   candidates only, the same physics; each code's fastest skin is its honest best.
+# Writes the ratio table to stdout and bench/peers/results/<scene>-<date>[-skinK].md; raw logs
+# in bench/peers/work/<scene>/logs/.
 # The peer is optional (no test or CI needs it): when `liggghts` is missing this script
 # installs it with apt-get (root) or stops with the command to run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-scene=drum100; steps=20000; runs=3; cores=1,2; seed=1
+scene=drum100; steps=20000; runs=3; cores=1,2; seed=1; skin_mm=
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --cores) cores=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
-    -h|--help) sed -n 2,13p "$0"; exit 0 ;;
+    --skin-mm) skin_mm=$2; shift 2 ;;
+    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
     -*) echo "unknown option $1" >&2; exit 2 ;;
     *) scene=$1; shift ;;
   esac
@@ -53,20 +56,25 @@ logs=$work/logs; mkdir -p $logs bench/peers/results
 cp $bench $work/bench_engine; bench=$work/bench_engine
 tumble_rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- engine contact scenes bench 2>/dev/null || echo +dirty)
 
+tskin=(); lskin=()
+if [ -n "$skin_mm" ]; then
+  tskin=(--skin-mm "$skin_mm")
+  lskin=(-var skin "$(python3 -c "import sys; print(float(sys.argv[1]) / 1000)" "$skin_mm")")
+fi
 IFS=, read -ra corelist <<< "$cores"
 declare -A T L
 for r in $(seq 1 "$runs"); do
   for c in "${corelist[@]}"; do
     # A: Tumble, c threads
     out=$logs/tumble-c$c-r$r.txt
-    OMP_NUM_THREADS=$c $bench "$tscene" --steps "$steps" --repeats 1 --threads "$c" > "$out" 2>&1 \
+    OMP_NUM_THREADS=$c $bench "$tscene" --steps "$steps" --repeats 1 --threads "$c" "${tskin[@]}" > "$out" 2>&1 \
       || { echo "tumble failed, see $out" >&2; tail -5 "$out" >&2; exit 1; }
     t=$(awk -F'|' '/^\| bench-/ {gsub(/ /,"",$5); print $5}' "$out" | tail -1)
     T[$c]+="$t "
     # B: LIGGGHTS, c MPI ranks
     log=$logs/liggghts-c$c-r$r.log
     if [ "$c" = 1 ]; then cmd=(liggghts); else cmd=(mpirun -np "$c" --allow-run-as-root --oversubscribe liggghts); fi
-    OMP_NUM_THREADS=1 "${cmd[@]}" -in "$deck" -var steps "$steps" -var work "$work" -log "$log" > "$log.screen" 2>&1 \
+    OMP_NUM_THREADS=1 "${cmd[@]}" -in "$deck" -var steps "$steps" -var work "$work" "${lskin[@]}" -log "$log" > "$log.screen" 2>&1 \
       || { echo "liggghts failed, see $log and $log.screen" >&2; tail -5 "$log.screen" >&2; exit 1; }
     l=$(awk '/^Loop time of/ {t=$4; n=$9; a=$12} END {if (t>0) printf "%.3f", a*n/t/1e6}' "$log")
     L[$c]+="$l "
@@ -78,11 +86,11 @@ median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {if (NR%2)
 beads=$(awk -F'|' '/^\| bench-/ {gsub(/ /,"",$3); print $3}' $logs/tumble-c${corelist[0]}-r1.txt | tail -1)
 tset=$(grep -h '^# ' $logs/tumble-c${corelist[0]}-r1.txt | head -1)
 lset=$(grep -h '^SETTLED' $logs/liggghts-c${corelist[0]}-r1.log | head -1)
-res=bench/peers/results/$scene-$(date +%Y-%m-%d).md
+res=bench/peers/results/$scene-$(date +%Y-%m-%d)${skin_mm:+-skin$skin_mm}.md
 {
   echo "### $scene: Tumble vs LIGGGHTS $ligver, $beads beads, $steps rotating steps, $runs runs each (A B A B), $(date -u +'%Y-%m-%d %H:%M UTC')"
   echo
-  echo "Command: \`bench/peers/run_peers.sh $scene --steps $steps --runs $runs --cores $cores --seed $seed\` on $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'))."
+  echo "Command: \`bench/peers/run_peers.sh $scene --steps $steps --runs $runs --cores $cores --seed $seed${skin_mm:+ --skin-mm $skin_mm}\` on $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'))."
   echo
   echo "| cores | Tumble M particle-steps/s (median) | runs | LIGGGHTS M particle-steps/s (median) | runs | Tumble / LIGGGHTS |"
   echo "|---|---|---|---|---|---|"
