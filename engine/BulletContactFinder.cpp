@@ -230,6 +230,16 @@ struct BulletContactFinder::Impl {
   std::vector<Eigen::Vector3d> x_at_rebuild;   // per bead: its centre at the last list build
   std::vector<std::pair<btVector3, btVector3>> wall_boxes;
 
+  // Whether the clearance bookkeeping describes these n beads (else it starts afresh).
+  bool clearances_known(std::size_t n) const {
+    return x_at_rebuild.size() == n && bead_travel.size() == n && clearance.size() == n * walls.size();
+  }
+  void drop_bead_proxies() {
+    for (auto* p : bead_proxies) broadphase.destroyProxy(p, &dispatcher);
+    bead_proxies.clear();
+    bead_tags.clear();
+  }
+
   ~Impl() {
     for (auto* p : bead_proxies) broadphase.destroyProxy(p, &dispatcher);
     for (auto& w : walls)
@@ -307,9 +317,7 @@ void BulletContactFinder::set_wall_transform(int body, const Eigen::Isometry3d& 
 }
 
 void BulletContactFinder::reset_beads() {
-  for (auto* p : impl_->bead_proxies) impl_->broadphase.destroyProxy(p, &impl_->dispatcher);
-  impl_->bead_proxies.clear();
-  impl_->bead_tags.clear();
+  impl_->drop_bead_proxies();
   impl_->clearance.clear();  // bead indices change: no bound is known
   impl_->bead_travel.clear();
   impl_->x_at_rebuild.clear();
@@ -318,14 +326,11 @@ void BulletContactFinder::reset_beads() {
 void BulletContactFinder::permute_beads(const std::vector<int>& order) {
   Impl& m = *impl_;
   const std::size_t n = order.size(), bodies = m.walls.size();
-  const bool known = m.x_at_rebuild.size() == n && m.bead_travel.size() == n && m.clearance.size() == n * bodies;
-  for (auto* p : m.bead_proxies) m.broadphase.destroyProxy(p, &m.dispatcher);
-  m.bead_proxies.clear();
-  m.bead_tags.clear();
-  if (!known) {
+  if (!m.clearances_known(n)) {
     reset_beads();
     return;
   }
+  m.drop_bead_proxies();
   std::vector<double> clearance(n * bodies), travel(n);
   std::vector<Eigen::Vector3d> x(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -414,7 +419,7 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
   // those every query would give. A bead of the resting bed moves microns per build, so most
   // are not queried again for many builds.
   const std::size_t bodies = m.walls.size();
-  if (m.x_at_rebuild.size() != n || m.bead_travel.size() != n || m.clearance.size() != n * bodies) {
+  if (!m.clearances_known(n)) {
     m.x_at_rebuild = x;
     m.bead_travel.assign(n, 0.0);
     m.clearance.assign(n * bodies, -std::numeric_limits<double>::infinity());
