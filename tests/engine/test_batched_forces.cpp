@@ -71,7 +71,9 @@ void check_force_stage(const RollingResistanceLaw& rolling, int soft_every = 0) 
   }
   ASSERT_GT(touching, 100u);  // a colliding bed: full batches and a partial one per block
   EXPECT_GT(sliding, 0u);
-  if (soft_every > 0) EXPECT_GT(unlike, 20u);
+  if (soft_every > 0) {
+    EXPECT_GT(unlike, 20u);
+  }
   // The first-side sums, in pair order, of beads without wall candidates.
   const WallCandidateList& walls = w.wall_candidates();
   std::size_t summed = 0;

@@ -152,3 +152,19 @@ TEST(SceneReader, ResetWallHistoryIsABoolean) {
   EXPECT_EQ(parse_error(scene_text("speed_rpm: 15", "speed_rpm: 15, reset_wall_history: maybe")).key(),
             "rotation.reset_wall_history");
 }
+
+// Every scene file shipped under bench/ (the benchmark and scaling scenes that the docs'
+// tables name) reads without error, so a renamed key or a moved include cannot rot them.
+TEST(SceneReader, EveryBenchmarkSceneFileReads) {
+  const std::filesystem::path bench = std::filesystem::path(TUMBLE_SOURCE_DIR) / "bench";
+  std::size_t read = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(bench)) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    Scene s;
+    ASSERT_NO_THROW(s = read_scene(e.path().string()));
+    EXPECT_FALSE(s.name.empty());
+    ++read;
+  }
+  EXPECT_GE(read, 9u);  // bench/*.yaml and bench/scaling/*.yaml
+}
