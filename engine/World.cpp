@@ -305,7 +305,8 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
       int q = 0;
       for (std::size_t i = i0; i < i1; ++i) {
         Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
-        for (; q < count && static_cast<std::size_t>(pairs_.pair[touching[q]].first) == i; ++q) {
+        // Bead i's touching pairs: those among its candidates [first_start[i], first_start[i+1]).
+        for (const int k_end = first_start[i + 1]; q < count && touching[q] < k_end; ++q) {
           f_i += scratch.force[q];
           t_i += scratch.torque[q];
         }
