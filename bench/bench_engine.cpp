@@ -1,6 +1,14 @@
 // Engine throughput on a settled, rotating bed: particle-steps per second with 1 and 2
 // threads, alternating (1 2 1 2 ...), median of the repeats, and each stage's share of the
-// step. Usage: bench_engine SCENE [--steps N] [--repeats R] [--threads 1,2] [--settle S]
+// step. Usage: bench_engine SCENE [SCENE...] [--steps N] [--repeats R] [--threads 1,2]
+// [--settle S] [--warmup-steps W] [--skins-mm a,b,c].
+// - --skins-mm: every repeat measures each skin in turn (a b c a b c ...) on the same rotating
+//   bed, and each row says how often it rebuilt.
+// - Several scenes: all are set up first (in one process), then every repeat measures each
+//   scene in turn for each thread count and skin, so the scenes of one round meet the same
+//   phase of a noisy machine. A second table gives each scene's cost per bead-step against the
+//   first scene's, as the median over rounds of the ratio within a round (the flatness target
+//   of issue 5, docs/performance.md).
 #include "scenes/SceneReader.hpp"
 #include "scenes/Simulation.hpp"
 
@@ -15,7 +23,10 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <numeric>
+#include <string>
+#include <tuple>
 #include <random>
 #include <vector>
 
@@ -36,11 +47,30 @@ double peak_mib() {
   getrusage(RUSAGE_SELF, &ru);
   return ru.ru_maxrss / 1024.0;
 }
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+// One scene, settled and warmed up, with what its setup cost in memory.
+struct Bed {
+  Scene scene;
+  std::unique_ptr<Simulation> sim;
+  double rss_before = 0, rss_built = 0, peak_built = 0, rss_settled = 0, peak_settled = 0, rss_ready = 0;
+};
+
+int run(const std::vector<std::string>& scene_files, int steps, int repeats, const std::vector<int>& threads,
+        double settle_max, bool shuffle, int reorder, double rayleigh_fraction, double skin_mm, int warmup_steps,
+        std::vector<double> skins_mm);
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Tumble engine benchmark"};
-  std::string scene_file;
+  std::vector<std::string> scene_files;
   int steps = 2000, repeats = 3;
   std::vector<int> threads{1, 2};
   double settle_max = -1;
@@ -48,7 +78,9 @@ int main(int argc, char** argv) {
   int reorder = -1;
   double rayleigh_fraction = -1;
   double skin_mm = -1;
-  app.add_option("scene", scene_file)->required();
+  int warmup_steps = 500;
+  std::vector<double> skins_mm;
+  app.add_option("scenes", scene_files, "scene files; several are measured in turn, round by round")->required();
   app.add_option("--steps", steps, "rotating steps per measurement");
   app.add_option("--repeats", repeats, "measurements per thread count");
   app.add_option("--threads", threads, "thread counts")->delimiter(',');
@@ -59,93 +91,172 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-3, 1.0));
   app.add_option("--skin-mm", skin_mm, "override skin_mm, the Verlet skin (candidates only: same physics), mm")
       ->check(CLI::Range(1e-3, 100.0));
+  app.add_option("--warmup-steps", warmup_steps,
+                 "rotating steps before the first measurement (the flowing regime of a slow drum needs tens of thousands)")
+      ->check(CLI::Range(0, 100000000));
+  app.add_option("--skins-mm", skins_mm, "skins to compare, mm, measured in turn in every repeat (same physics)")
+      ->delimiter(',')
+      ->check(CLI::Range(1e-3, 100.0));
   CLI11_PARSE(app, argc, argv);
+  try {
+    return run(scene_files, steps, repeats, threads, settle_max, shuffle, reorder, rayleigh_fraction, skin_mm,
+               warmup_steps, skins_mm);
+  } catch (const std::exception& e) {  // a scene file's error names its file, line and key
+    std::fprintf(stderr, "bench_engine: %s\n", e.what());
+    return 2;
+  }
+}
 
-  Scene scene = read_scene(scene_file);
-  if (settle_max >= 0) {
-    scene.settling.max_time_s = settle_max;
-    scene.settling.min_time_s = std::min(scene.settling.min_time_s, settle_max);
-  }
-  if (reorder >= 0) scene.reorder_every_rebuilds = reorder;
-  if (rayleigh_fraction > 0) scene.time_step.rayleigh_fraction = rayleigh_fraction;
-  if (skin_mm > 0) scene.skin_m = 1e-3 * skin_mm;
-  const auto t0 = std::chrono::steady_clock::now();
-  Simulation sim(scene, threads.back());
-  const double rss_built = resident_mib(), peak_built = peak_mib();
-  const auto settled = sim.settle();
-  const double rss_settled = resident_mib(), peak_settled = peak_mib();
-  if (settled.problem) {
-    std::fprintf(stderr, "settling failed: %s\n", settled.problem.message.c_str());
-    return 1;
-  }
-  World& w = sim.world();
-  if (shuffle) {
-    std::vector<int> order(w.beads().size());
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), std::mt19937(12345));
-    w.reorder_beads(order);
-  }
-  // One warm-up stretch in the rotating state.
-  for (int s = 0; s < std::min(steps, 500); ++s) w.step();
-  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double n = static_cast<double>(w.beads().size());
-  std::printf("# %s: %zu beads, dt %.4g s, settled in %.3f s simulated (%s), setup %.1f s wall\n", scene.name.c_str(),
-              w.beads().size(), w.settings().time_step_s, settled.time_s, settled.converged ? "converged" : "max time", setup);
-  std::map<int, std::vector<double>> rate, cpu_rate;
-  const auto cpu_now = [] {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-  };
-  std::map<int, StageTimes> stage_sum;
-  for (int r = 0; r < repeats; ++r)
-    for (int t : threads) {
-      omp_set_num_threads(t);
-      const StageTimes before = w.stage_times();
-      const auto a = std::chrono::steady_clock::now();
-      const double cpu0 = cpu_now();
-      for (int s = 0; s < steps; ++s) {
-        const StepProblem p = w.step();
-        if (p) {
-          std::fprintf(stderr, "run failed: %s\n", p.message.c_str());
-          return 1;
-        }
-      }
-      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-      rate[t].push_back(n * steps / sec);
-      cpu_rate[t].push_back(n * steps / (cpu_now() - cpu0));  // per CPU-second of all threads
-      const StageTimes after = w.stage_times();
-      StageTimes& d = stage_sum[t];
-      d.integrate += after.integrate - before.integrate;
-      d.detect += after.detect - before.detect;
-      d.forces += after.forces - before.forces;
-      d.accumulate += after.accumulate - before.accumulate;
-      d.observe += after.observe - before.observe;
+namespace {
+int run(const std::vector<std::string>& scene_files, int steps, int repeats, const std::vector<int>& threads,
+        double settle_max, bool shuffle, int reorder, double rayleigh_fraction, double skin_mm, int warmup_steps,
+        std::vector<double> skins_mm) {
+  std::vector<Bed> beds(scene_files.size());
+  for (std::size_t b = 0; b < beds.size(); ++b) {
+    Bed& bed = beds[b];
+    bed.scene = read_scene(scene_files[b]);
+    Scene& scene = bed.scene;
+    if (settle_max >= 0) {
+      scene.settling.max_time_s = settle_max;
+      scene.settling.min_time_s = std::min(scene.settling.min_time_s, settle_max);
     }
+    if (reorder >= 0) scene.reorder_every_rebuilds = reorder;
+    if (rayleigh_fraction > 0) scene.time_step.rayleigh_fraction = rayleigh_fraction;
+    if (skin_mm > 0) scene.skin_m = 1e-3 * skin_mm;
+    const auto t0 = std::chrono::steady_clock::now();
+    bed.rss_before = resident_mib();
+    bed.sim = std::make_unique<Simulation>(scene, threads.back());
+    bed.rss_built = resident_mib();
+    bed.peak_built = peak_mib();
+    const auto settled = bed.sim->settle();
+    bed.rss_settled = resident_mib();
+    bed.peak_settled = peak_mib();
+    if (settled.problem) {
+      std::fprintf(stderr, "%s: settling failed: %s\n", scene_files[b].c_str(), settled.problem.message.c_str());
+      return 1;
+    }
+    World& w = bed.sim->world();
+    if (shuffle) {
+      std::vector<int> order(w.beads().size());
+      std::iota(order.begin(), order.end(), 0);
+      std::shuffle(order.begin(), order.end(), std::mt19937(12345));
+      w.reorder_beads(order);
+    }
+    // One warm-up stretch in the rotating state.
+    for (int s = 0; s < warmup_steps; ++s)
+      if (const StepProblem p = w.step()) {
+        std::fprintf(stderr, "%s: warm-up failed: %s\n", scene_files[b].c_str(), p.message.c_str());
+        return 1;
+      }
+    bed.rss_ready = resident_mib();
+    const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("# %s: %zu beads, dt %.4g s, settled in %.3f s simulated (%s), setup %.1f s wall\n", scene.name.c_str(),
+                w.beads().size(), w.settings().time_step_s, settled.time_s, settled.converged ? "converged" : "max time",
+                setup);
+    std::fflush(stdout);
+  }
+  // Measurement keys: (scene, threads, skin in mm); the first scene's skin when --skins-mm is
+  // not given.
+  using Key = std::tuple<std::size_t, int, double>;
+  if (skins_mm.empty()) skins_mm.push_back(1e3 * beds[0].sim->world().settings().finder.skin_m);
+  std::map<Key, std::vector<double>> rate, cpu_rate;
+  std::map<Key, std::int64_t> builds;
+  std::map<Key, StageTimes> stage_sum;
+  for (int r = 0; r < repeats; ++r)
+    for (int t : threads)
+      for (double skin : skins_mm)
+        for (std::size_t b = 0; b < beds.size(); ++b) {
+          World& w = beds[b].sim->world();
+          const Key key{b, t, skin};
+          if (std::abs(1e3 * w.settings().finder.skin_m - skin) > 1e-12) w.set_skin(1e-3 * skin);
+          omp_set_num_threads(t);
+          const std::int64_t builds0 = w.diagnostics().rebuilds;
+          const StageTimes before = w.stage_times();
+          const auto a = std::chrono::steady_clock::now();
+          const double cpu0 = cpu_now();
+          for (int s = 0; s < steps; ++s) {
+            const StepProblem p = w.step();
+            if (p) {
+              std::fprintf(stderr, "%s: run failed: %s\n", scene_files[b].c_str(), p.message.c_str());
+              return 1;
+            }
+          }
+          const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+          const double n = static_cast<double>(w.beads().size());
+          rate[key].push_back(n * steps / sec);
+          cpu_rate[key].push_back(n * steps / (cpu_now() - cpu0));  // per CPU-second of all threads
+          builds[key] += w.diagnostics().rebuilds - builds0;
+          const StageTimes after = w.stage_times();
+          StageTimes& d = stage_sum[key];
+          d.integrate += after.integrate - before.integrate;
+          d.detect += after.detect - before.detect;
+          d.forces += after.forces - before.forces;
+          d.accumulate += after.accumulate - before.accumulate;
+          d.observe += after.observe - before.observe;
+        }
+  std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe | skin mm | steps per build |\n", repeats);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (std::size_t b = 0; b < beds.size(); ++b)
+    for (double skin : skins_mm)
+      for (int t : threads) {
+        const Key key{b, t, skin};
+        std::string runs;
+        for (double x : rate[key]) {
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "%s%.2f", runs.empty() ? "" : " ", x / 1e6);
+          runs += buf;
+        }
+        const StageTimes& d = stage_sum[key];
+        const double tot = d.integrate + d.detect + d.forces + d.accumulate + d.observe;
+        const double per_build = builds[key] > 0 ? static_cast<double>(repeats) * steps / builds[key] : 0.0;
+        std::printf("| %s | %zu | %d | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.3g | %.1f |\n",
+                    beds[b].scene.name.c_str(), beds[b].sim->world().beads().size(), t, median(rate[key]) / 1e6,
+                    runs.c_str(), median(cpu_rate[key]) / 1e6, 100 * d.detect / tot, 100 * d.forces / tot,
+                    100 * d.accumulate / tot, 100 * d.integrate / tot, 100 * d.observe / tot, skin, per_build);
+      }
+  if (beds.size() > 1) {
+    std::printf("\n| scene | beads | threads | skin mm | us per bead-step (median) | against %s: median of the rounds' ratios | the rounds' ratios |\n",
+                beds[0].scene.name.c_str());
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (int t : threads)
+      for (double skin : skins_mm)
+        for (std::size_t b = 0; b < beds.size(); ++b) {
+          const auto& mine = rate[Key{b, t, skin}];
+          const auto& first = rate[Key{0, t, skin}];
+          std::vector<double> ratios;
+          std::string list;
+          for (std::size_t r = 0; r < mine.size(); ++r) {
+            ratios.push_back(first[r] / mine[r]);  // cost per bead-step, this scene over the first
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%s%.3f", list.empty() ? "" : " ", ratios.back());
+            list += buf;
+          }
+          std::printf("| %s | %zu | %d | %.3g | %.4f | %.3f | %s |\n", beds[b].scene.name.c_str(),
+                      beds[b].sim->world().beads().size(), t, skin, 1e6 / median(mine), median(ratios), list.c_str());
+        }
+  }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  const WorldDiagnostics diag = w.diagnostics();
-  std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe |\n", repeats);
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (int t : threads) {
-    auto v = rate[t];
-    std::sort(v.begin(), v.end());
-    const double med = v[v.size() / 2];
-    std::string runs;
-    for (double x : rate[t]) { char b[32]; std::snprintf(b, sizeof b, "%s%.2f", runs.empty() ? "" : " ", x / 1e6); runs += b; }
-    auto c = cpu_rate[t];
-    std::sort(c.begin(), c.end());
-    const StageTimes& d = stage_sum[t];
-    const double tot = d.integrate + d.detect + d.forces + d.accumulate + d.observe;
-    std::printf("| %s | %.0f | %d | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% |\n", scene.name.c_str(), n, t, med / 1e6,
-                runs.c_str(), c[c.size() / 2] / 1e6, 100 * d.detect / tot, 100 * d.forces / tot, 100 * d.accumulate / tot, 100 * d.integrate / tot,
-                100 * d.observe / tot);
+  for (const Bed& bed : beds) {
+    const World& w = bed.sim->world();
+    const double n = static_cast<double>(w.beads().size());
+    const WorldDiagnostics diag = w.diagnostics();
+    if (beds.size() == 1) {
+      std::printf("# peak RSS %.1f MiB (%.0f bytes per bead, whole process); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions\n",
+                  ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / n, static_cast<long long>(diag.bead_contacts),
+                  static_cast<long long>(diag.wall_contacts), static_cast<long long>(diag.rebuilds), bed.sim->revolutions());
+      std::printf("# resident MiB (peak so far): built %.1f (%.1f), settled %.1f (%.1f), end %.1f (%.1f); candidates %zu bead pairs (%.2f per bead), %zu bead-wall\n",
+                  bed.rss_built, bed.peak_built, bed.rss_settled, bed.peak_settled, resident_mib(), peak_mib(),
+                  w.bead_pairs().size(), w.bead_pairs().size() / n, w.wall_candidates().size());
+    } else {  // one process holds every bed: its growth over the setup, not a peak of its own
+      std::printf("# %s: resident growth over its setup %.1f MiB (%.0f bytes per bead); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions; candidates %zu bead pairs (%.2f per bead), %zu bead-wall\n",
+                  bed.scene.name.c_str(), bed.rss_ready - bed.rss_before, (bed.rss_ready - bed.rss_before) * 1048576.0 / n,
+                  static_cast<long long>(diag.bead_contacts), static_cast<long long>(diag.wall_contacts),
+                  static_cast<long long>(diag.rebuilds), bed.sim->revolutions(), w.bead_pairs().size(),
+                  w.bead_pairs().size() / n, w.wall_candidates().size());
+    }
   }
-  std::printf("# peak RSS %.1f MiB (%.0f bytes per bead, whole process); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions\n",
-              ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / n, static_cast<long long>(diag.bead_contacts),
-              static_cast<long long>(diag.wall_contacts), static_cast<long long>(diag.rebuilds), sim.revolutions());
-  std::printf("# resident MiB (peak so far): built %.1f (%.1f), settled %.1f (%.1f), end %.1f (%.1f); candidates %zu bead pairs (%.2f per bead), %zu bead-wall\n",
-              rss_built, peak_built, rss_settled, peak_settled, resident_mib(), peak_mib(), w.bead_pairs().size(),
-              w.bead_pairs().size() / n, w.wall_candidates().size());
+  if (beds.size() > 1) std::printf("# peak RSS %.1f MiB, the whole process with every bed\n", ru.ru_maxrss / 1024.0);
   return 0;
 }
+}  // namespace

@@ -241,7 +241,7 @@ struct BulletContactFinder::Impl {
   }
 
   ~Impl() {
-    for (auto* p : bead_proxies) broadphase.destroyProxy(p, &dispatcher);
+    drop_bead_proxies();
     for (auto& w : walls)
       if (w->proxy) broadphase.destroyProxy(w->proxy, &dispatcher);
   }
@@ -314,6 +314,11 @@ void BulletContactFinder::set_wall_transform(int body, const Eigen::Isometry3d& 
   Wall& w = *impl_->walls[body];
   w.body_to_world = body_to_world;
   w.world_to_body = rigid_inverse(body_to_world);
+}
+
+void BulletContactFinder::set_skin(double skin_m) {
+  if (!(skin_m > 0) || !std::isfinite(skin_m)) throw std::invalid_argument("skin must be finite and > 0");
+  impl_->settings.skin_m = skin_m;  // the bead and wall boxes take it at the next rebuild
 }
 
 void BulletContactFinder::reset_beads() {

@@ -4,8 +4,9 @@
 //
 // - Broadphase (btDbvtBroadphase) as a Verlet-list builder: every bead's AABB is fattened by
 //   skin/2, every wall body's by skin/2, and the candidate pairs are copied into flat lists
-//   that the force loop runs over until the next rebuild. The engine rebuilds when a bead or
-//   a wall point has moved more than skin/2 since the last build, so no contact is missed.
+//   that the force loop runs over until the next rebuild. The engine rebuilds before the two
+//   largest bead moves since the last build, or the largest bead move and the largest move of
+//   a wall point, add up to the skin, so no contact is missed (engine/LargestMoves.hpp).
 // - Wall bodies: triangle meshes (btBvhTriangleMeshShape, the drum shell and panels) and
 //   convex hulls (btConvexHullShape, margin 0, the baffles), kinematic: their transform is
 //   set every step.
@@ -88,11 +89,15 @@ class BulletContactFinder {
   // Rebuilds the candidate lists from the broadphase. Bead pairs (i < j, sorted) whose gap
   // is below the skin; bead-wall candidates (bead, body), sorted, whose gap is below the skin,
   // each with the mesh triangles within the skin (in the body frame: they stay valid while
-  // bead and wall each move less than half the skin, which is when the engine rebuilds).
+  // the bead's move and the wall's add up to less than the skin, which is when the engine
+  // rebuilds).
   void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
                std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls);
   // Drops all bead proxies (after beads were removed); the next rebuild recreates them.
   void reset_beads();
+  // A new skin (m, > 0) for the next rebuilds; the present lists stay as they are, and the
+  // caller rebuilds before it relies on the new skin.
+  void set_skin(double skin_m);
   // The beads were put in a new order (order[k]: the old index of new bead k): keeps what the
   // finder knows of each bead (its wall clearances) under the new index, and drops the proxies.
   void permute_beads(const std::vector<int>& order);

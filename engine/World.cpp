@@ -1,6 +1,7 @@
 #include "engine/World.hpp"
 
 #include "engine/CellGridPairFinder.hpp"
+#include "engine/LargestMoves.hpp"
 
 #include "contact/EffectiveProperties.hpp"
 #include "engine/PairBatch.hpp"
@@ -80,6 +81,13 @@ void World::set_time_step(double dt_s) {
   settings_.time_step_s = dt_s;
 }
 
+void World::set_skin(double skin_m) {
+  if (!(skin_m > 0) || !std::isfinite(skin_m)) throw std::invalid_argument("skin must be finite and > 0");
+  settings_.finder.skin_m = skin_m;
+  finder_->set_skin(skin_m);
+  rebuild_needed_ = true;
+}
+
 void World::forget_wall_histories() {
   for (auto& slots : walls_.slots)
     for (auto& slot : slots) slot.history = ContactHistory{};
@@ -114,16 +122,16 @@ void World::integrate_positions() {
   auto& b = beads_;
   // The largest move since the last list build is found here, in the same pass (detect()).
   const bool track = x_at_build_.size() == n;
-  double worst = 0;
-#pragma omp parallel for reduction(max : worst) schedule(static)
+  LargestMoves moves;
+#pragma omp parallel for reduction(largest_moves : moves) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     b.v[i] += b.force[i] * (b.inv_mass[i] * h);
     b.w[i] += b.torque[i] * (b.inv_inertia[i] * h);
     b.x[i] += b.v[i] * dt;
-    if (track) worst = std::max(worst, (b.x[i] - x_at_build_[i]).squaredNorm());
+    if (track) moves.add((b.x[i] - x_at_build_[i]).squaredNorm());
   }
-  max_move2_ = worst;
-  max_move_known_ = track;
+  moves_ = moves;
+  moves_known_ = track;
   times_.integrate += omp_get_wtime() - t0;
 }
 
@@ -135,21 +143,19 @@ void World::move_kinematic_bodies() {
 
 bool World::skin_used_up() const {
   if (x_at_build_.size() != beads_.size()) return true;
-  const double limit = 0.5 * settings_.finder.skin_m;
-  if (std::abs(drum_angle() - angle_at_build_) * max_wall_reach_ > limit) return true;
-  const double limit2 = limit * limit;
-  if (max_move_known_) return max_move2_ > limit2;
-  double worst = 0;
+  const double wall_move = std::abs(drum_angle() - angle_at_build_) * max_wall_reach_;
+  if (moves_known_) return moves_.exceeds(settings_.finder.skin_m, wall_move);
+  LargestMoves moves;
   const std::size_t n = beads_.size();
-#pragma omp parallel for reduction(max : worst) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (beads_.x[i] - x_at_build_[i]).squaredNorm());
-  return worst > limit2;
+#pragma omp parallel for reduction(largest_moves : moves) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) moves.add((beads_.x[i] - x_at_build_[i]).squaredNorm());
+  return moves.exceeds(settings_.finder.skin_m, wall_move);
 }
 
 void World::detect() {
   const double t0 = omp_get_wtime();
   const bool rebuild = rebuild_needed_ || skin_used_up();
-  max_move_known_ = false;  // only the detect() right after integrate_positions() may use it
+  moves_known_ = false;  // only the detect() right after integrate_positions() may use it
   if (rebuild) {
     const int every = settings_.reorder_every_rebuilds;
     if (every > 0 && rebuilds_ > 0 && rebuilds_ % every == 0) reorder_beads(cell_order());

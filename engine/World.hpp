@@ -5,6 +5,7 @@
 //   integrate_positions      v += F/m dt/2, x += v dt  (and the same for spin)
 //   move_kinematic_bodies    t += dt; wall transforms from the prescribed drum motion
 //   detect                   rebuild the candidate lists through Bullet when the skin is used up
+//                            (the two largest moves add up to the skin: engine/LargestMoves.hpp)
 //   update_contacts_and_forces  contact geometry, laws, history; per-contact results
 //   accumulate_forces        per bead, in a fixed order (same result for any thread count)
 //   integrate_velocities     v += F/m dt/2 (and spin)
@@ -17,6 +18,7 @@
 #include "engine/ContactLists.hpp"
 #include "engine/ContactStability.hpp"
 #include "engine/DrumMotion.hpp"
+#include "engine/LargestMoves.hpp"
 #include "engine/PackedPosition.hpp"
 #include "engine/WorldSettings.hpp"
 #include "engine/WorldState.hpp"
@@ -111,6 +113,9 @@ class World {
   // The time step may change between steps (Simulation cuts it to keep contact_stability
   // below a limit); s, > 0. Each step stays a velocity-Verlet step of its own length.
   void set_time_step(double dt_s);
+  // The Verlet skin may change between steps (a driver tuning it for a bed, bench_engine's
+  // --skins-mm); m, > 0. The lists are rebuilt at the next step; the contacts do not change.
+  void set_skin(double skin_m);
   // Zeroes the history (tangential and rolling springs) of every bead-wall contact; the
   // contacts stay, and build their springs anew from the next step.
   void forget_wall_histories();
@@ -161,8 +166,8 @@ class World {
   WallCandidates scratch_walls_;
   std::vector<Eigen::Vector3d> x_at_build_;
   double angle_at_build_ = 0;
-  double max_move2_ = 0;          // m^2, largest squared move since the last build ...
-  bool max_move_known_ = false;   // ... as found by the last integrate_positions()
+  LargestMoves moves_;            // the two largest moves since the last build ...
+  bool moves_known_ = false;   // ... as found by the last integrate_positions()
   std::int64_t first_non_finite_ = std::numeric_limits<std::int64_t>::max();  // from integrate_velocities()
   bool any_outside_ = false;      // a bead left the drum (integrate_velocities())
   double max_wall_reach_ = 0;

@@ -25,9 +25,9 @@ namespace {
 // per compiler; the clang one is from the sanitized build (scripts/check-sanitized.sh, the
 // same test in build-check/tests/test_scenes).
 #if defined(__clang__)
-constexpr std::uint64_t kRecordedPositionHash = 0x0fea19023d65ddb6ull;  // clang 14, -O1, ASan + UBSan (beads in the grid's cell order)
+constexpr std::uint64_t kRecordedPositionHash = 0x114571a65910881cull;  // clang 14, -O1, ASan + UBSan (beads in the grid's cell order, the two-largest-moves rebuild rule)
 #else
-constexpr std::uint64_t kRecordedPositionHash = 0x010f7bdf81fe25b8ull;  // gcc 12, -O3: beads in the grid's cell order
+constexpr std::uint64_t kRecordedPositionHash = 0xf022bf664d169620ull;  // gcc 12, -O3: beads in the grid's cell order, the two-largest-moves rebuild rule
 #endif
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
