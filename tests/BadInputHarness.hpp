@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/ScratchDirs.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -21,12 +23,7 @@ namespace fs = std::filesystem;
 inline const fs::path kBad = fs::path(TUMBLE_TEST_DATA) / "bad";
 
 inline fs::path work_dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("tumble-bad-" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = scratch_dir("tumble-bad");
   return d;
 }
 

@@ -2,6 +2,8 @@
 // A tiny scene for the checkpoint, kill and determinism tests: 100 beads of 2 mm in a
 // generated 40 mm x 8 mm drum, short settling, a fraction of a second of rotation,
 // checkpoints every 5 ms of simulated time. About 5,000 steps.
+#include "tests/ScratchDirs.hpp"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -38,13 +40,8 @@ seed: 7
 )";
 }
 
-// A fresh folder under the temporary directory.
-inline std::string fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("tumble_ckpt_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
+// A fresh folder under the temporary directory (removed at exit when every test passed).
+inline std::string fresh_dir(const std::string& name) { return scratch_dir("tumble_ckpt_" + name).string(); }
 
 inline std::string write_text(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
