@@ -15,3 +15,9 @@ foreach(module contact engine scenes render analysis)
     gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")  # ctest runs tests side by side; tests that need 2 threads set them
   endif()
 endforeach()
+
+# bench_engine's measuring modes (several beds in turn, skins, a bad scene): what it prints
+# and how it exits, never a speed.
+add_test(NAME BenchEngine.SeveralBedsInTurnWithTwoSkinsAndABadScene
+         COMMAND bash ${PROJECT_SOURCE_DIR}/bench/tests/bench_engine_smoke.sh $<TARGET_FILE:bench_engine> ${PROJECT_SOURCE_DIR})
+set_tests_properties(BenchEngine.SeveralBedsInTurnWithTwoSkinsAndABadScene PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)

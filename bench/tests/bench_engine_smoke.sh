@@ -1,0 +1,26 @@
+#!/bin/bash
+# Smoke test of bench_engine's measuring modes (ctest BenchEngine.*): several beds measured in
+# turn with two skins, and a bad scene. It checks what the tool prints and how it exits, never
+# a speed (benchmarks are reported, not asserted).
+# Usage: bench_engine_smoke.sh BENCH_ENGINE SOURCE_DIR
+set -uo pipefail
+bench=$1
+src=$2
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+out=$("$bench" "$src/bench/drum100.yaml" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 2 \
+  --threads 1 --warmup-steps 5 --skins-mm 0.3,0.5 2>&1) || fail "two beds, two skins: exit $?: $out"
+echo "$out"
+rows=$(grep -c '^| bench-drum100 | 2734 | 1 |' <<<"$out")
+# 2 beds x 2 skins in the rate table, and again in the table against the first bed
+[ "$rows" -eq 8 ] || fail "expected 8 rows of drum100 on 1 thread, got $rows"
+grep -q "against bench-drum100: median of the rounds' ratios" <<<"$out" || fail "no table against the first bed"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| 0\.3 \| [0-9.]+ \| 1\.000 \| 1\.000 1\.000 \|$' <<<"$out" ||
+  fail "the first bed's own ratios are not 1 in both rounds"
+grep -Eq '\| 0\.5 \| [0-9.]+ \|$' <<<"$out" || fail "no row for the 0.5 mm skin with its steps per build"
+
+bad=$("$bench" "$src/bench/no-such-scene.yaml" 2>&1)
+rc=$?
+[ "$rc" -eq 2 ] || fail "a missing scene: exit $rc, expected 2 ($bad)"
+grep -q "no-such-scene.yaml" <<<"$bad" || fail "a missing scene: the message does not name the file: $bad"
+echo "ok"
