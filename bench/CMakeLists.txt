@@ -1,4 +1,3 @@
 # Benchmarks: reported, never asserted. See docs/performance.md.
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE tumble_scenes CLI11::CLI11)
-

@@ -120,7 +120,7 @@ void World::integrate_positions() {
   const double dt = settings_.time_step_s, h = 0.5 * dt;
   const std::size_t n = beads_.size();
   auto& b = beads_;
-  // The largest move since the last list build is found here, in the same pass (detect()).
+  // The two largest moves since the last list build are found here, in the same pass (detect()).
   const bool track = x_at_build_.size() == n;
   LargestMoves moves;
 #pragma omp parallel for reduction(largest_moves : moves) schedule(static)
