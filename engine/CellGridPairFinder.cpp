@@ -27,6 +27,10 @@ CellLayout::CellLayout(const std::vector<Eigen::Vector3d>& x, const std::vector<
   cutoff = 2 * r_max + skin;
   cell[0] = cutoff / kSplit, cell[1] = cutoff, cell[2] = cutoff;
   for (int k = 0; k < 3; ++k) dim[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo[k]) / cell[k])) + 1);
+  const int size[3] = {(dim[0] + kSplit - 1) / kSplit, dim[1], dim[2]};
+  // Longest first, ties by axis (a total order; std::stable_sort would allocate at every build).
+  std::sort(order_axis, order_axis + 3, [&](int a, int b) { return size[a] != size[b] ? size[a] > size[b] : a < b; });
+  for (int k = 0; k < 3; ++k) order_size[k] = size[order_axis[k]];
 }
 
 std::vector<int> CellGridPairFinder::cell_order(const std::vector<Eigen::Vector3d>& x,
@@ -35,9 +39,10 @@ std::vector<int> CellGridPairFinder::cell_order(const std::vector<Eigen::Vector3
   const CellLayout grid(x, radius, skin);
   std::vector<int> cell(n), start, slot, scratch, order(n);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) cell[i] = grid.id(x[i]);
+  for (std::size_t i = 0; i < n; ++i) cell[i] = static_cast<int>(grid.order_cell(x[i]));
   counting_sort(
-      n, static_cast<std::size_t>(grid.cells()), [&](std::ptrdiff_t i) { return cell[i]; }, start, slot, scratch);
+      n, static_cast<std::size_t>(grid.order_cells()), [&](std::ptrdiff_t i) { return cell[i]; }, start, slot,
+      scratch);
   for (std::size_t i = 0; i < n; ++i) order[slot[i]] = static_cast<int>(i);
   return order;
 }

@@ -7,6 +7,7 @@
 // tests/engine/test_contact_set.cpp. Deterministic for any thread count.
 #include <Eigen/Core>
 #include <algorithm>
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -28,6 +29,22 @@ struct CellLayout {
     return std::min(dim[k] - 1, static_cast<int>((p[k] - lo[k]) / cell[k]));
   }
   int id(const Eigen::Vector3d& p) const { return (coord(p, 2) * dim[1] + coord(p, 1)) * dim[0] + coord(p, 0); }
+
+  // The beads' memory order (CellGridPairFinder::cell_order): cells of the cutoff in every
+  // direction, numbered with the bed's longest extent slowest and its shortest fastest
+  // (order_axis[0] is the longest), so that a bead's neighbours lie within one slab across the
+  // longest extent and two threads' runs of beads meet across the smallest face.
+  int order_axis[3] = {0, 1, 2};
+  int order_size[3] = {1, 1, 1};  // cells along order_axis[k]
+  long long order_cells() const { return static_cast<long long>(order_size[0]) * order_size[1] * order_size[2]; }
+  int order_coord(const Eigen::Vector3d& p, int axis) const {
+    return axis == 0 ? coord(p, 0) / kSplit : coord(p, axis);
+  }
+  long long order_cell(const Eigen::Vector3d& p) const {
+    return (static_cast<long long>(order_coord(p, order_axis[0])) * order_size[1] + order_coord(p, order_axis[1])) *
+               order_size[2] +
+           order_coord(p, order_axis[2]);
+  }
 };
 
 class CellGridPairFinder {
@@ -35,9 +52,10 @@ class CellGridPairFinder {
   // Pairs (i < j, sorted) with |x_i - x_j| < r_i + r_j + skin.
   void find(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius, double skin,
             std::vector<std::pair<int, int>>& pairs);
-  // The beads in the order find() scans them: by cell id, ties by index. Stored in this order,
-  // each neighbour row find() reads is a run of consecutive beads and most pairs it finds are
-  // already in (i, j) order.
+  // The beads' memory order: by CellLayout::order_cell, ties by index. Cell ordered, a bead's
+  // partners are near it in memory; with the longest extent slowest, the window of partners is
+  // the smallest (drum100, 2 threads: 1.18x the step of the grid's own x-fastest order, whose
+  // z-slabs put a sixth of the second thread's beads next to the first thread's).
   static std::vector<int> cell_order(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
                                      double skin);
 

@@ -20,7 +20,27 @@ namespace tumble {
 namespace {
 constexpr double kSlotMatchCos = 0.7071;  // a wall contact keeps its history if its normal
                                           // turned less than 45 degrees since the last step
-}
+
+// Half a step of velocity Verlet's kick, v += F/m h and w += T/I h (h = dt/2, s), through raw
+// pointers: the compiler then keeps them in registers instead of reloading each vector's data
+// pointer after every store.
+struct HalfKick {
+  Eigen::Vector3d* v;
+  Eigen::Vector3d* w;
+  const Eigen::Vector3d* force;
+  const Eigen::Vector3d* torque;
+  const double* inv_mass;
+  const double* inv_inertia;
+  double h;
+  HalfKick(BeadState& b, double h_s)
+      : v(b.v.data()), w(b.w.data()), force(b.force.data()), torque(b.torque.data()), inv_mass(b.inv_mass.data()),
+        inv_inertia(b.inv_inertia.data()), h(h_s) {}
+  void operator()(std::size_t i) const {
+    v[i] += force[i] * (inv_mass[i] * h);
+    w[i] += torque[i] * (inv_inertia[i] * h);
+  }
+};
+}  // namespace
 
 World::World(const WorldSettings& settings, std::vector<Material> materials, PairTable pairs)
     : settings_(settings), materials_(std::move(materials)), pair_table_(std::move(pairs)),
@@ -122,13 +142,20 @@ void World::integrate_positions() {
   auto& b = beads_;
   // The two largest moves since the last list build are found here, in the same pass (detect()).
   const bool track = x_at_build_.size() == n;
+  cut_thread_runs(omp_get_max_threads());
   LargestMoves moves;
-#pragma omp parallel for reduction(largest_moves : moves) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    b.v[i] += b.force[i] * (b.inv_mass[i] * h);
-    b.w[i] += b.torque[i] * (b.inv_inertia[i] * h);
-    b.x[i] += b.v[i] * dt;
-    if (track) moves.add((b.x[i] - x_at_build_[i]).squaredNorm());
+#pragma omp parallel reduction(largest_moves : moves)
+  {
+    const auto [first, last] = runs_.beads(omp_get_thread_num(), omp_get_num_threads(), n);
+    const HalfKick kick(b, h);
+    Eigen::Vector3d* x = b.x.data();
+    const Eigen::Vector3d* v = b.v.data();
+    const Eigen::Vector3d* at_build = x_at_build_.data();
+    for (std::size_t i = first; i < last; ++i) {
+      kick(i);
+      x[i] += v[i] * dt;
+      if (track) moves.add((x[i] - at_build[i]).squaredNorm());
+    }
   }
   moves_ = moves;
   moves_known_ = track;
@@ -194,7 +221,7 @@ void World::adopt_found_lists() {
   pairs_.rebuild(scratch_pairs_, beads_.size());
   fill_pair_constants();
   walls_.rebuild(scratch_walls_, beads_.size());
-  force_split_threads_ = 0;  // the force stage cuts its thread runs anew for these lists
+  runs_.clear();  // the thread runs are cut anew for these lists
 }
 
 void World::fill_pair_constants() {
@@ -217,26 +244,19 @@ void World::update_contacts_and_forces() {
              settings_.model.rolling, settings_.model.cohesion);
 }
 
-void World::split_force_blocks(int threads, std::size_t block_size) {
+void World::cut_thread_runs(int threads) {
   // Work per block of beads: its candidate pairs, its wall candidates (a mesh query and the
-  // laws each, weighted 4) and its beads; the cut points split the running sum evenly. Once
-  // per list build and team size (the work counts change only with the lists).
+  // laws each, weighted 4) and its beads. Once per list build and team size (the work counts
+  // change only with the lists). Stale lists of the right size give a fair cut too; without
+  // lists the stages split the beads evenly.
   const std::size_t n = beads_.size();
-  const std::size_t blocks = (n + block_size - 1) / block_size;
-  force_split_.assign(static_cast<std::size_t>(threads) + 1, blocks);
-  force_split_[0] = 0;
+  if (runs_.valid_for(n, threads) || pairs_.first_start.size() != n + 1 || walls_.bead_start.size() != n + 1)
+    return;
   const auto work_before = [&](std::size_t block) {  // work of blocks [0, block)
-    const std::size_t i = std::min(n, block * block_size);
+    const std::size_t i = std::min(n, block * kForceBlock);
     return static_cast<double>(pairs_.first_start[i]) + 4.0 * walls_.bead_start[i] + static_cast<double>(i);
   };
-  const double total = work_before(blocks);
-  std::size_t block = 0;
-  for (int t = 1; t < threads; ++t) {
-    const double target = total * t / threads;
-    while (block < blocks && work_before(block + 1) <= target) ++block;
-    force_split_[t] = block;
-  }
-  force_split_threads_ = threads;
+  runs_.cut(n, kForceBlock, threads, work_before);
 }
 
 template <class Rolling, class Cohesion>
@@ -258,7 +278,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
   // Blocks of beads: their touching pairs are gathered first (a branch-free pass: the test is
   // unpredictable, and a mispredicted branch per candidate costs more than the test), then
   // evaluated kLanes at a time (engine/PairBatch.hpp), then summed per bead in pair order.
-  constexpr std::size_t kBlock = 64;
+  cut_thread_runs(omp_get_max_threads());
   if (force_scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
     force_scratch_.resize(omp_get_max_threads());
   packed_.resize(n);
@@ -269,18 +289,21 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
     const std::pair<int, int>* pair = pairs_.pair.data();
     const int* first_start = pairs_.first_start.data();
     std::uint8_t* was_touching = pairs_.touching.data();
-    // Each thread takes one contiguous run of blocks (its partners stay mostly its own, in
-    // cache), cut so that the runs carry equal work: the bottom of a bed has more contacts
-    // per bead than its flowing top, so equal numbers of beads leave one thread waiting.
-#pragma omp single nowait
-    if (force_split_threads_ != omp_get_num_threads()) split_force_blocks(omp_get_num_threads(), kBlock);
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
-    // (the implicit barrier: every bead's record, and the split, are written before any block
-    // reads them)
-    const int me = omp_get_thread_num();
-    for (std::size_t block = force_split_[me]; block < force_split_[me + 1]; ++block) {
-      const std::size_t i0 = block * kBlock, i1 = std::min(n, i0 + kBlock);
+    // Each thread takes its run of blocks (engine/ThreadRuns.hpp; its partners stay mostly its
+    // own, in cache). A team smaller than asked for cuts its own runs.
+    const int me = omp_get_thread_num(), team = omp_get_num_threads();
+    if (!runs_.valid_for(n, team)) {
+#pragma omp barrier
+#pragma omp single
+      cut_thread_runs(team);
+    }
+    const auto [first, last] = runs_.beads(me, team, n);
+    for (std::size_t i = first; i < last; ++i) packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
+#pragma omp barrier
+    // (every bead's record is written before any block reads them)
+    const auto [first_block, last_block] = runs_.blocks(me);
+    for (std::size_t block = first_block; block < last_block; ++block) {
+      const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
       const int k0 = first_start[i0], k1 = first_start[i1];
       const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
       if (scratch.touching.size() < room) {  // grows a few times, then never
@@ -401,16 +424,21 @@ void World::accumulate_forces() {
   auto& b = beads_;
   const std::size_t n = b.size();
   const Eigen::Vector3d g = settings_.gravity_m_s2;
-#pragma omp parallel for schedule(static)
-  for (std::size_t j = 0; j < n; ++j) {
-    Eigen::Vector3d f = b.force[j], t = b.torque[j];
-    for (int e = pairs_.second_start[j]; e < pairs_.second_start[j + 1]; ++e) {
-      const auto& second = pairs_.second_side[e];  // a pair not touching holds zeros
-      f -= second.force_on_i;
-      t += second.torque_on_j;
+  cut_thread_runs(omp_get_max_threads());
+#pragma omp parallel
+  {
+    const auto [first, last] = runs_.beads(omp_get_thread_num(), omp_get_num_threads(), n);
+    const int* second_start = pairs_.second_start.data();
+    const BeadPairList::SecondSide* second_side = pairs_.second_side.data();
+    for (std::size_t j = first; j < last; ++j) {
+      Eigen::Vector3d f = b.force[j], t = b.torque[j];
+      for (int e = second_start[j]; e < second_start[j + 1]; ++e) {
+        f -= second_side[e].force_on_i;  // a pair not touching holds zeros
+        t += second_side[e].torque_on_j;
+      }
+      b.force[j] = f + b.mass[j] * g;
+      b.torque[j] = t;
     }
-    b.force[j] = f + b.mass[j] * g;
-    b.torque[j] = t;
   }
   times_.accumulate += omp_get_wtime() - t0;
 }
@@ -425,12 +453,22 @@ void World::integrate_velocities() {
   const Containment& box = settings_.containment;
   std::int64_t bad = std::numeric_limits<std::int64_t>::max();
   int outside = 0;
-#pragma omp parallel for reduction(min : bad) reduction(max : outside) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    b.v[i] += b.force[i] * (b.inv_mass[i] * h);
-    b.w[i] += b.torque[i] * (b.inv_inertia[i] * h);
-    if (!b.x[i].allFinite() || !b.v[i].allFinite() || !b.w[i].allFinite()) bad = std::min<std::int64_t>(bad, i);
-    if (box.radius_m > 0 && outside_drum(b.x[i], b.radius[i])) outside = 1;
+  cut_thread_runs(omp_get_max_threads());
+#pragma omp parallel reduction(min : bad) reduction(max : outside)
+  {
+    const auto [first, last] = runs_.beads(omp_get_thread_num(), omp_get_num_threads(), n);
+    const HalfKick kick(b, h);
+    const Eigen::Vector3d* x = b.x.data();
+    const Eigen::Vector3d* v = b.v.data();
+    const Eigen::Vector3d* w = b.w.data();
+    const double* radius = b.radius.data();
+    for (std::size_t i = first; i < last; ++i) {
+      kick(i);
+      // a - a is 0 for a finite a and NaN otherwise: one test for the nine values, no branch.
+      const double probe = ((x[i] - x[i]) + (v[i] - v[i]) + (w[i] - w[i])).sum();
+      if (std::isnan(probe)) bad = std::min<std::int64_t>(bad, static_cast<std::int64_t>(i));
+      if (box.radius_m > 0 && outside_drum(x[i], radius[i])) outside = 1;
+    }
   }
   first_non_finite_ = bad;
   any_outside_ = outside != 0;

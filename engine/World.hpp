@@ -19,6 +19,7 @@
 #include "engine/ContactStability.hpp"
 #include "engine/DrumMotion.hpp"
 #include "engine/LargestMoves.hpp"
+#include "engine/ThreadRuns.hpp"
 #include "engine/PackedPosition.hpp"
 #include "engine/WorldSettings.hpp"
 #include "engine/WorldState.hpp"
@@ -146,7 +147,8 @@ class World {
   void fill_pair_constants();
   template <class Rolling, class Cohesion>
   void update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion);
-  void split_force_blocks(int threads, std::size_t block_size);
+  // Cuts runs_ for a team of threads, unless it is cut for them and the present lists.
+  void cut_thread_runs(int threads);
   template <class Rolling, class Cohesion>
   double add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, const Eigen::Vector3d& wall_spin,
                            std::size_t i, Eigen::Vector3d& f_i, Eigen::Vector3d& t_i);
@@ -185,8 +187,8 @@ class World {
     std::vector<Eigen::Vector3d> force, torque;
   };
   std::vector<ForceScratch> force_scratch_;
-  std::vector<std::size_t> force_split_;  // per thread, its first block of the force stage (+ the end) ...
-  int force_split_threads_ = 0;           // ... for this team size and the present lists (0: none yet)
+  static constexpr std::size_t kForceBlock = 64;  // beads per block of the force stage
+  ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
 };
 

@@ -8,13 +8,16 @@
 #   core count (default 3). Each run settles the bed afresh (not timed) and times N steps.
 #   --skin-mm K  the neighbour skin of both codes (default: the scene's, 0.3 mm, as the decks'):
 #   candidates only, the same physics; each code's fastest skin is its honest best.
+#   --pin auto|none  auto (default): on 1 core, both codes of a pair run pinned (taskset) to the
+#   same CPU, run r on CPU (r-1) mod nproc, so a pair's ratio compares the same core; the two
+#   vCPUs of the development VM have run up to 1.4x apart in speed (17 December).
 # Writes the ratio table to stdout and bench/peers/results/<scene>-<date>[-skinK].md; raw logs
 # in bench/peers/work/<scene>/logs/.
 # The peer is optional (no test or CI needs it): when `liggghts` is missing this script
 # installs it with apt-get (root) or stops with the command to run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-scene=drum100; steps=20000; runs=3; cores=1,2; seed=1; skin_mm=
+scene=drum100; steps=20000; runs=3; cores=1,2; seed=1; skin_mm=; pin=auto
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps=$2; shift 2 ;;
@@ -22,7 +25,8 @@ while [ $# -gt 0 ]; do
     --cores) cores=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --skin-mm) skin_mm=$2; shift 2 ;;
-    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
+    --pin) pin=$2; shift 2; case "$pin" in auto|none) ;; *) echo "--pin: auto or none, not '$pin'" >&2; exit 2 ;; esac ;;
+    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
     -*) echo "unknown option $1" >&2; exit 2 ;;
     *) scene=$1; shift ;;
   esac
@@ -62,23 +66,29 @@ if [ -n "$skin_mm" ]; then
   lskin=(-var skin "$(python3 -c "import sys; print(float(sys.argv[1]) / 1000)" "$skin_mm")")
 fi
 IFS=, read -ra corelist <<< "$cores"
-declare -A T L
+declare -A T L P C
+if [ "$pin" = auto ] && ! command -v taskset >/dev/null; then echo "# taskset missing: 1-core runs not pinned" >&2; pin=none; fi
 for r in $(seq 1 "$runs"); do
   for c in "${corelist[@]}"; do
+    on=()
+    if [ "$c" = 1 ] && [ "$pin" = auto ]; then
+      cpu=$(( (r - 1) % $(nproc) )); on=(taskset -c "$cpu"); C[$c]+="$cpu "
+    fi
     # A: Tumble, c threads
     out=$logs/tumble-c$c-r$r.txt
-    OMP_NUM_THREADS=$c $bench "$tscene" --steps "$steps" --repeats 1 --threads "$c" "${tskin[@]}" > "$out" 2>&1 \
+    OMP_NUM_THREADS=$c "${on[@]}" $bench "$tscene" --steps "$steps" --repeats 1 --threads "$c" "${tskin[@]}" > "$out" 2>&1 \
       || { echo "tumble failed, see $out" >&2; tail -5 "$out" >&2; exit 1; }
     t=$(awk -F'|' '/^\| bench-/ {gsub(/ /,"",$5); print $5}' "$out" | tail -1)
     T[$c]+="$t "
     # B: LIGGGHTS, c MPI ranks
     log=$logs/liggghts-c$c-r$r.log
     if [ "$c" = 1 ]; then cmd=(liggghts); else cmd=(mpirun -np "$c" --allow-run-as-root --oversubscribe liggghts); fi
-    OMP_NUM_THREADS=1 "${cmd[@]}" -in "$deck" -var steps "$steps" -var work "$work" "${lskin[@]}" -log "$log" > "$log.screen" 2>&1 \
+    OMP_NUM_THREADS=1 "${on[@]}" "${cmd[@]}" -in "$deck" -var steps "$steps" -var work "$work" "${lskin[@]}" -log "$log" > "$log.screen" 2>&1 \
       || { echo "liggghts failed, see $log and $log.screen" >&2; tail -5 "$log.screen" >&2; exit 1; }
     l=$(awk '/^Loop time of/ {t=$4; n=$9; a=$12} END {if (t>0) printf "%.3f", a*n/t/1e6}' "$log")
     L[$c]+="$l "
-    echo "# run $r, $c core(s): Tumble $t, LIGGGHTS $l M particle-steps/s" >&2
+    P[$c]+="$(awk -v a="$t" -v b="$l" 'BEGIN {printf "%.2f", a/b}') "
+    echo "# run $r, $c core(s)${on[*]:+ (${on[*]})}: Tumble $t, LIGGGHTS $l M particle-steps/s" >&2
   done
 done
 
@@ -90,13 +100,14 @@ res=bench/peers/results/$scene-$(date +%Y-%m-%d)${skin_mm:+-skin$skin_mm}.md
 {
   echo "### $scene: Tumble vs LIGGGHTS $ligver, $beads beads, $steps rotating steps, $runs runs each (A B A B), $(date -u +'%Y-%m-%d %H:%M UTC')"
   echo
-  echo "Command: \`bench/peers/run_peers.sh $scene --steps $steps --runs $runs --cores $cores --seed $seed${skin_mm:+ --skin-mm $skin_mm}\` on $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'))."
+  echo "Command: \`bench/peers/run_peers.sh $scene --steps $steps --runs $runs --cores $cores --seed $seed${skin_mm:+ --skin-mm $skin_mm} --pin $pin\` on $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'))."
   echo
-  echo "| cores | Tumble M particle-steps/s (median) | runs | LIGGGHTS M particle-steps/s (median) | runs | Tumble / LIGGGHTS |"
-  echo "|---|---|---|---|---|---|"
+  echo "| cores | Tumble M particle-steps/s (median) | runs | LIGGGHTS M particle-steps/s (median) | runs | Tumble / LIGGGHTS | single pairs | pinned to CPU |"
+  echo "|---|---|---|---|---|---|---|---|"
   for c in "${corelist[@]}"; do
     tm=$(echo "${T[$c]}" | median); lm=$(echo "${L[$c]}" | median)
-    echo "| $c | $tm | ${T[$c]% } | $lm | ${L[$c]% } | $(awk -v a="$tm" -v b="$lm" 'BEGIN {printf "%.2f", a/b}') |"
+    cpus=${C[$c]:-}
+    echo "| $c | $tm | ${T[$c]% } | $lm | ${L[$c]% } | $(awk -v a="$tm" -v b="$lm" 'BEGIN {printf "%.2f", a/b}') | ${P[$c]% } | ${cpus:-not pinned} |"
   done
   echo
   echo "Tumble ($tumble_rev, build/bench/bench_engine copied at start): $tset"

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <random>
@@ -73,9 +74,9 @@ TEST(BeadOrder, CellOrderIsAPermutationAndReorderRejectsOthers) {
   EXPECT_THROW(w.reorder_beads({0, 1}), std::invalid_argument);
 }
 
-TEST(BeadOrder, AfterACellReorderTheBeadsAreInTheGridsScanOrder) {
-  // The engine's reorder uses the pair grid's own cell order, so right after it the grid scans
-  // the beads as 0, 1, 2, ...: its neighbour rows are runs of consecutive beads.
+TEST(BeadOrder, AfterACellReorderTheBeadsAreInCellOrderWithTheLongestExtentSlowest) {
+  // Right after the engine's reorder the cell order is the identity (the sort is stable), the
+  // beads run by CellLayout::order_cell, and its slowest axis is the bed's longest extent.
   World w = make_bed();
   for (int s = 0; s < 50; ++s) ASSERT_FALSE(w.step());
   std::vector<int> identity(w.beads().size());
@@ -83,8 +84,30 @@ TEST(BeadOrder, AfterACellReorderTheBeadsAreInTheGridsScanOrder) {
   ASSERT_NE(w.cell_order(), identity);  // the insertion order is not the cell order
   w.reorder_beads(w.cell_order());
   EXPECT_EQ(w.cell_order(), identity);
-  // And the order is by the grid's cell id, ties by index.
   const BeadState& b = w.beads();
   const CellLayout grid(b.x, b.radius, w.settings().finder.skin_m);
-  for (std::size_t k = 1; k < b.size(); ++k) ASSERT_LE(grid.id(b.x[k - 1]), grid.id(b.x[k])) << k;
+  for (std::size_t k = 1; k < b.size(); ++k) ASSERT_LE(grid.order_cell(b.x[k - 1]), grid.order_cell(b.x[k])) << k;
+  Eigen::Vector3d lo = b.x[0], hi = b.x[0];
+  for (const auto& x : b.x) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  const Eigen::Vector3d extent = hi - lo;
+  Eigen::Index longest = 0, shortest = 0;
+  extent.maxCoeff(&longest);
+  extent.minCoeff(&shortest);
+  EXPECT_EQ(grid.order_axis[0], longest) << extent.transpose();
+  EXPECT_EQ(grid.order_axis[2], shortest) << extent.transpose();
+  // So a bead's partners are near it in memory: touching beads are at most one slab of cells
+  // apart across the longest extent, so at most the beads of two adjacent slabs lie between them.
+  std::vector<std::size_t> per_slab(static_cast<std::size_t>(grid.order_size[0]), 0);
+  for (const auto& x : b.x) ++per_slab[static_cast<std::size_t>(grid.order_coord(x, grid.order_axis[0]))];
+  std::size_t two_slabs = 0;
+  for (std::size_t s = 0; s + 1 < per_slab.size(); ++s) two_slabs = std::max(two_slabs, per_slab[s] + per_slab[s + 1]);
+  std::map<std::int64_t, std::int64_t> index_of;  // bead id -> index
+  for (std::size_t k = 0; k < b.size(); ++k) index_of[b.id[k]] = static_cast<std::int64_t>(k);
+  std::size_t widest = 0;
+  const auto touching = w.touching_bead_pairs();
+  ASSERT_GT(touching.size(), 0u);
+  for (const auto& [a, c] : touching)
+    widest = std::max<std::size_t>(widest, static_cast<std::size_t>(std::llabs(index_of[a] - index_of[c])));
+  EXPECT_LT(widest, two_slabs);
+  EXPECT_GT(per_slab.size(), 2u);  // the bound says something: more than two slabs
 }

@@ -25,9 +25,9 @@ namespace {
 // per compiler; the clang one is from the sanitized build (scripts/check-sanitized.sh, the
 // same test in build-check/tests/test_scenes).
 #if defined(__clang__)
-constexpr std::uint64_t kRecordedPositionHash = 0x114571a65910881cull;  // clang 14, -O1, ASan + UBSan (beads in the grid's cell order, the two-largest-moves rebuild rule)
+constexpr std::uint64_t kRecordedPositionHash = 0x0426a2e95842d7aaull;  // clang 14, -O1, ASan + UBSan (beads in cell order with the longest extent slowest, the two-largest-moves rebuild rule)
 #else
-constexpr std::uint64_t kRecordedPositionHash = 0xf022bf664d169620ull;  // gcc 12, -O3: beads in the grid's cell order, the two-largest-moves rebuild rule
+constexpr std::uint64_t kRecordedPositionHash = 0x5893a9af87db4597ull;  // gcc 12, -O3: beads in cell order with the longest extent slowest, the two-largest-moves rebuild rule
 #endif
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
