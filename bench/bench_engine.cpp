@@ -257,6 +257,12 @@ int run(const std::vector<std::string>& scene_files, int steps, int repeats, con
     }
   }
   if (beds.size() > 1) std::printf("# peak RSS %.1f MiB, the whole process with every bed\n", ru.ru_maxrss / 1024.0);
+  for (const Bed& bed : beds) {
+    std::printf("# %s: each thread's share of the force stage's work at the end (learned from its speed):",
+                bed.scene.name.c_str());
+    for (const double share : bed.sim->world().thread_shares()) std::printf(" %.3f", share);
+    std::printf("\n");
+  }
   return 0;
 }
 }  // namespace

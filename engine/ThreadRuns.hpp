@@ -8,6 +8,14 @@
 // Why one cut for all stages: with equal bead counts in the cheap stages and equal work in the
 // force stage, a bead near the cut was written by one core and read by the other at every
 // stage, and the lines moved between the cores' caches (drum100, 2 threads, 17 December).
+//
+// Equal work is not equal time when the cores differ: another process on one core, a slower
+// virtual CPU (the development VM's two have run 1.4x apart), or a run whose beads are costlier
+// per unit of counted work. Each thread's share of the work therefore follows its measured
+// speed: learn() takes every thread's force-stage seconds since the last cut, and the next cut
+// gives each thread work in proportion to work per second, half way from the old shares (so
+// that one noisy interval cannot swing the cut). Which thread computes a bead never changes a
+// result: every sum runs in a fixed order per bead.
 #include <algorithm>
 #include <cstddef>
 #include <utility>
@@ -20,22 +28,53 @@ class ThreadRuns {
   // Cuts beads [0, beads) into threads runs of whole blocks of block_size beads, so that the
   // running sum work_before(block) (the work of blocks [0, block), non-decreasing) is split
   // evenly.
+  // evenly, or by the learned shares of this team size.
   template <class WorkBefore>
   void cut(std::size_t beads, std::size_t block_size, int threads, const WorkBefore& work_before) {
     const std::size_t blocks = (beads + block_size - 1) / block_size;
-    first_block_.assign(static_cast<std::size_t>(threads) + 1, blocks);
+    const std::size_t team = static_cast<std::size_t>(threads);
+    if (share_.size() != team) share_.assign(team, 1.0 / threads);
+    first_block_.assign(team + 1, blocks);
     first_block_[0] = 0;
     const double total = work_before(blocks);
     std::size_t block = 0;
-    for (int t = 1; t < threads; ++t) {
-      const double target = total * t / threads;
+    double before = 0;  // the shares of threads [0, t)
+    for (std::size_t t = 1; t < team; ++t) {
+      before += share_[t - 1];
+      const double target = total * before;
       while (block < blocks && work_before(block + 1) <= target) ++block;
       first_block_[t] = block;
     }
+    work_.resize(team);
+    for (std::size_t t = 0; t < team; ++t) work_[t] = work_before(first_block_[t + 1]) - work_before(first_block_[t]);
     beads_ = beads;
     block_size_ = block_size;
     threads_ = threads;
   }
+  // seconds[t]: thread t's time in its run since the cut (valid_for this team). Moves the
+  // shares half way to work per second; a thread with no work or no time keeps its share.
+  void learn(const std::vector<double>& seconds) {
+    const std::size_t team = share_.size();
+    if (seconds.size() != team || work_.size() != team || team < 2) return;
+    std::vector<double>& speed = speed_;
+    speed.assign(team, 0.0);
+    double sum = 0;
+    for (std::size_t t = 0; t < team; ++t) {
+      if (!(seconds[t] > 0) || !(work_[t] > 0)) return;
+      speed[t] = work_[t] / seconds[t];
+      sum += speed[t];
+    }
+    double total = 0;
+    for (std::size_t t = 0; t < team; ++t) {
+      // No thread below a tenth of an even share: a stalled interval must not starve it.
+      share_[t] = std::max(0.1 / static_cast<double>(team), 0.5 * (share_[t] + speed[t] / sum));
+      total += share_[t];
+    }
+    for (double& s : share_) s /= total;
+  }
+  // Thread t's share of the work (the next cut's); all of them, per thread.
+  double share(int t) const { return t < static_cast<int>(share_.size()) ? share_[t] : 0.0; }
+  const std::vector<double>& shares() const { return share_; }
   // Forgets the cut (the lists or the bead count changed).
   void clear() { threads_ = 0; }
   bool valid_for(std::size_t beads, int threads) const { return threads_ == threads && beads_ == beads; }
@@ -55,6 +94,9 @@ class ThreadRuns {
 
  private:
   std::vector<std::size_t> first_block_;  // per thread, its first block (+ the end)
+  std::vector<double> share_;             // per thread, its fraction of the work (sum 1)
+  std::vector<double> work_;              // per thread, the work of its run in the last cut
+  std::vector<double> speed_;             // learn()'s scratch
   std::size_t beads_ = 0, block_size_ = 1;
   int threads_ = 0;  // 0: no cut yet
 };

@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -248,10 +249,16 @@ void World::cut_thread_runs(int threads) {
   // Work per block of beads: its candidate pairs, its wall candidates (a mesh query and the
   // laws each, weighted 4) and its beads. Once per list build and team size (the work counts
   // change only with the lists). Stale lists of the right size give a fair cut too; without
-  // lists the stages split the beads evenly.
+  // lists the stages split the beads evenly. The threads' shares follow their speed in the
+  // force stage since the last cut (ThreadRuns::learn).
   const std::size_t n = beads_.size();
   if (runs_.valid_for(n, threads) || pairs_.first_start.size() != n + 1 || walls_.bead_start.size() != n + 1)
     return;
+  if (force_scratch_.size() >= static_cast<std::size_t>(threads)) {
+    run_seconds_.resize(static_cast<std::size_t>(threads));
+    for (int t = 0; t < threads; ++t) run_seconds_[t] = std::exchange(force_scratch_[t].seconds, 0.0);
+    runs_.learn(run_seconds_);
+  }
   const auto work_before = [&](std::size_t block) {  // work of blocks [0, block)
     const std::size_t i = std::min(n, block * kForceBlock);
     return static_cast<double>(pairs_.first_start[i]) + 4.0 * walls_.bead_start[i] + static_cast<double>(i);
@@ -302,6 +309,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
 #pragma omp barrier
     // (every bead's record is written before any block reads them)
     const auto [first_block, last_block] = runs_.blocks(me);
+    const double run_start = omp_get_wtime();
     for (std::size_t block = first_block; block < last_block; ++block) {
       const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
       const int k0 = first_start[i0], k1 = first_start[i1];
@@ -344,6 +352,7 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
         b.torque[i] = t_i;
       }
     }
+    scratch.seconds += omp_get_wtime() - run_start;
   }
   last_max_overlap_ = worst;
   times_.forces += omp_get_wtime() - t0;

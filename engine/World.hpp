@@ -102,6 +102,8 @@ class World {
   // ContactStability.hpp). Part of diagnostics().
   ContactStability contact_stability() const;
   const StageTimes& stage_times() const { return times_; }
+  // Each thread's share of the force stage's counted work at the next cut (ThreadRuns).
+  const std::vector<double>& thread_shares() const { return runs_.shares(); }
   std::vector<std::pair<std::int64_t, std::int64_t>> touching_bead_pairs() const;  // by id
   const BeadPairList& bead_pairs() const { return pairs_; }
   const WallCandidateList& wall_candidates() const { return walls_; }
@@ -185,10 +187,12 @@ class World {
   struct ForceScratch {
     std::vector<int> touching;
     std::vector<Eigen::Vector3d> force, torque;
+    double seconds = 0;  // s, in its run of blocks since the last cut of the runs
   };
   std::vector<ForceScratch> force_scratch_;
   static constexpr std::size_t kForceBlock = 64;  // beads per block of the force stage
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
+  std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
 };
 
