@@ -106,7 +106,7 @@ res=bench/peers/results/$scene-$(date +%Y-%m-%d)${skin_mm:+-skin$skin_mm}.md
   echo "|---|---|---|---|---|---|---|---|"
   for c in "${corelist[@]}"; do
     tm=$(echo "${T[$c]}" | median); lm=$(echo "${L[$c]}" | median)
-    cpus=${C[$c]:-}
+    cpus=${C[$c]:-}; cpus=${cpus% }
     echo "| $c | $tm | ${T[$c]% } | $lm | ${L[$c]% } | $(awk -v a="$tm" -v b="$lm" 'BEGIN {printf "%.2f", a/b}') | ${P[$c]% } | ${cpus:-not pinned} |"
   done
   echo
