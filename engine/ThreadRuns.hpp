@@ -27,8 +27,7 @@ class ThreadRuns {
  public:
   // Cuts beads [0, beads) into threads runs of whole blocks of block_size beads, so that the
   // running sum work_before(block) (the work of blocks [0, block), non-decreasing) is split
-  // evenly.
-  // evenly, or by the learned shares of this team size.
+  // evenly at first, then by the shares learn() found for this team size.
   template <class WorkBefore>
   void cut(std::size_t beads, std::size_t block_size, int threads, const WorkBefore& work_before) {
     const std::size_t blocks = (beads + block_size - 1) / block_size;
