@@ -63,44 +63,49 @@ struct Bed {
   double rss_before = 0, rss_built = 0, peak_built = 0, rss_settled = 0, peak_settled = 0, rss_ready = 0;
 };
 
-int run(const std::vector<std::string>& scene_files, int steps, int repeats, const std::vector<int>& threads,
-        double settle_max, bool shuffle, int reorder, double rayleigh_fraction, double skin_mm, int warmup_steps,
-        std::vector<double> skins_mm);
+// What one bench_engine run measures (the command line; a negative override leaves the scene's).
+struct BenchOptions {
+  std::vector<std::string> scene_files;
+  int steps = 2000;                 // rotating steps per measurement
+  int repeats = 3;                  // measurements per thread count, scene and skin
+  std::vector<int> threads{1, 2};   // thread counts, measured in turn
+  double settle_max_s = -1;         // settling.max_time_s, s
+  bool shuffle = false;             // random memory order before timing
+  int reorder = -1;                 // reorder_every_rebuilds
+  double rayleigh_fraction = -1;    // time_step.rayleigh_fraction
+  double skin_mm = -1;              // the Verlet skin, mm
+  int warmup_steps = 500;           // rotating steps before the first measurement
+  std::vector<double> skins_mm;     // skins compared in every repeat, mm
+};
+
+// Reads, builds, settles and warms up one bed; 0, or 1 when settling or the warm-up failed.
+int set_up(const BenchOptions& o, const std::string& file, Bed& bed);
+int run(BenchOptions o);
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Tumble engine benchmark"};
-  std::vector<std::string> scene_files;
-  int steps = 2000, repeats = 3;
-  std::vector<int> threads{1, 2};
-  double settle_max = -1;
-  bool shuffle = false;
-  int reorder = -1;
-  double rayleigh_fraction = -1;
-  double skin_mm = -1;
-  int warmup_steps = 500;
-  std::vector<double> skins_mm;
-  app.add_option("scenes", scene_files, "scene files; several are measured in turn, round by round")->required();
-  app.add_option("--steps", steps, "rotating steps per measurement");
-  app.add_option("--repeats", repeats, "measurements per thread count");
-  app.add_option("--threads", threads, "thread counts")->delimiter(',');
-  app.add_option("--settle", settle_max, "override settling.max_time_s, s");
-  app.add_flag("--shuffle", shuffle, "put the settled beads in a random memory order before timing (what lost locality costs)");
-  app.add_option("--reorder", reorder, "override reorder_every_rebuilds (0 = never sort by cell)");
-  app.add_option("--rayleigh-fraction", rayleigh_fraction, "override time_step.rayleigh_fraction (same step for every size)")
+  BenchOptions o;
+  app.add_option("scenes", o.scene_files, "scene files; several are measured in turn, round by round")->required();
+  app.add_option("--steps", o.steps, "rotating steps per measurement");
+  app.add_option("--repeats", o.repeats, "measurements per thread count");
+  app.add_option("--threads", o.threads, "thread counts")->delimiter(',');
+  app.add_option("--settle", o.settle_max_s, "override settling.max_time_s, s");
+  app.add_flag("--shuffle", o.shuffle, "put the settled beads in a random memory order before timing (what lost locality costs)");
+  app.add_option("--reorder", o.reorder, "override reorder_every_rebuilds (0 = never sort by cell)");
+  app.add_option("--rayleigh-fraction", o.rayleigh_fraction, "override time_step.rayleigh_fraction (same step for every size)")
       ->check(CLI::Range(1e-3, 1.0));
-  app.add_option("--skin-mm", skin_mm, "override skin_mm, the Verlet skin (candidates only: same physics), mm")
+  app.add_option("--skin-mm", o.skin_mm, "override skin_mm, the Verlet skin (candidates only: same physics), mm")
       ->check(CLI::Range(1e-3, 100.0));
-  app.add_option("--warmup-steps", warmup_steps,
+  app.add_option("--warmup-steps", o.warmup_steps,
                  "rotating steps before the first measurement (the flowing regime of a slow drum needs tens of thousands)")
       ->check(CLI::Range(0, 100000000));
-  app.add_option("--skins-mm", skins_mm, "skins to compare, mm, measured in turn in every repeat (same physics)")
+  app.add_option("--skins-mm", o.skins_mm, "skins to compare, mm, measured in turn in every repeat (same physics)")
       ->delimiter(',')
       ->check(CLI::Range(1e-3, 100.0));
   CLI11_PARSE(app, argc, argv);
   try {
-    return run(scene_files, steps, repeats, threads, settle_max, shuffle, reorder, rayleigh_fraction, skin_mm,
-               warmup_steps, skins_mm);
+    return run(o);
   } catch (const std::exception& e) {  // a scene file's error names its file, line and key
     std::fprintf(stderr, "bench_engine: %s\n", e.what());
     return 2;
@@ -108,53 +113,58 @@ int main(int argc, char** argv) {
 }
 
 namespace {
-int run(const std::vector<std::string>& scene_files, int steps, int repeats, const std::vector<int>& threads,
-        double settle_max, bool shuffle, int reorder, double rayleigh_fraction, double skin_mm, int warmup_steps,
-        std::vector<double> skins_mm) {
-  std::vector<Bed> beds(scene_files.size());
-  for (std::size_t b = 0; b < beds.size(); ++b) {
-    Bed& bed = beds[b];
-    bed.scene = read_scene(scene_files[b]);
-    Scene& scene = bed.scene;
-    if (settle_max >= 0) {
-      scene.settling.max_time_s = settle_max;
-      scene.settling.min_time_s = std::min(scene.settling.min_time_s, settle_max);
-    }
-    if (reorder >= 0) scene.reorder_every_rebuilds = reorder;
-    if (rayleigh_fraction > 0) scene.time_step.rayleigh_fraction = rayleigh_fraction;
-    if (skin_mm > 0) scene.skin_m = 1e-3 * skin_mm;
-    const auto t0 = std::chrono::steady_clock::now();
-    bed.rss_before = resident_mib();
-    bed.sim = std::make_unique<Simulation>(scene, threads.back());
-    bed.rss_built = resident_mib();
-    bed.peak_built = peak_mib();
-    const auto settled = bed.sim->settle();
-    bed.rss_settled = resident_mib();
-    bed.peak_settled = peak_mib();
-    if (settled.problem) {
-      std::fprintf(stderr, "%s: settling failed: %s\n", scene_files[b].c_str(), settled.problem.message.c_str());
+int set_up(const BenchOptions& o, const std::string& file, Bed& bed) {
+  bed.scene = read_scene(file);
+  Scene& scene = bed.scene;
+  if (o.settle_max_s >= 0) {
+    scene.settling.max_time_s = o.settle_max_s;
+    scene.settling.min_time_s = std::min(scene.settling.min_time_s, o.settle_max_s);
+  }
+  if (o.reorder >= 0) scene.reorder_every_rebuilds = o.reorder;
+  if (o.rayleigh_fraction > 0) scene.time_step.rayleigh_fraction = o.rayleigh_fraction;
+  if (o.skin_mm > 0) scene.skin_m = 1e-3 * o.skin_mm;
+  const auto t0 = std::chrono::steady_clock::now();
+  bed.rss_before = resident_mib();
+  bed.sim = std::make_unique<Simulation>(scene, o.threads.back());
+  bed.rss_built = resident_mib();
+  bed.peak_built = peak_mib();
+  const auto settled = bed.sim->settle();
+  bed.rss_settled = resident_mib();
+  bed.peak_settled = peak_mib();
+  if (settled.problem) {
+    std::fprintf(stderr, "%s: settling failed: %s\n", file.c_str(), settled.problem.message.c_str());
+    return 1;
+  }
+  World& w = bed.sim->world();
+  if (o.shuffle) {
+    std::vector<int> order(w.beads().size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), std::mt19937(12345));
+    w.reorder_beads(order);
+  }
+  // One warm-up stretch in the rotating state.
+  for (int s = 0; s < o.warmup_steps; ++s)
+    if (const StepProblem p = w.step()) {
+      std::fprintf(stderr, "%s: warm-up failed: %s\n", file.c_str(), p.message.c_str());
       return 1;
     }
-    World& w = bed.sim->world();
-    if (shuffle) {
-      std::vector<int> order(w.beads().size());
-      std::iota(order.begin(), order.end(), 0);
-      std::shuffle(order.begin(), order.end(), std::mt19937(12345));
-      w.reorder_beads(order);
-    }
-    // One warm-up stretch in the rotating state.
-    for (int s = 0; s < warmup_steps; ++s)
-      if (const StepProblem p = w.step()) {
-        std::fprintf(stderr, "%s: warm-up failed: %s\n", scene_files[b].c_str(), p.message.c_str());
-        return 1;
-      }
-    bed.rss_ready = resident_mib();
-    const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("# %s: %zu beads, dt %.4g s, settled in %.3f s simulated (%s), setup %.1f s wall\n", scene.name.c_str(),
-                w.beads().size(), w.settings().time_step_s, settled.time_s, settled.converged ? "converged" : "max time",
-                setup);
-    std::fflush(stdout);
-  }
+  bed.rss_ready = resident_mib();
+  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("# %s: %zu beads, dt %.4g s, settled in %.3f s simulated (%s), setup %.1f s wall\n", scene.name.c_str(),
+              w.beads().size(), w.settings().time_step_s, settled.time_s, settled.converged ? "converged" : "max time",
+              setup);
+  std::fflush(stdout);
+  return 0;
+}
+
+int run(BenchOptions o) {
+  const std::vector<std::string>& scene_files = o.scene_files;
+  const int steps = o.steps, repeats = o.repeats;
+  const std::vector<int>& threads = o.threads;
+  std::vector<double>& skins_mm = o.skins_mm;
+  std::vector<Bed> beds(scene_files.size());
+  for (std::size_t b = 0; b < beds.size(); ++b)
+    if (const int failed = set_up(o, scene_files[b], beds[b])) return failed;
   // Measurement keys: (scene, threads, skin in mm); the first scene's skin when --skins-mm is
   // not given.
   using Key = std::tuple<std::size_t, int, double>;
