@@ -558,7 +558,8 @@ StepProblem World::observe() {
       s << "; its worst contact is with " << partner << ", at x = (" << 1e3 * x.x() << ", " << 1e3 * x.y() << ", "
         << 1e3 * x.z() << ") mm, speed " << b.v[where].norm() << " m/s";
     }
-    s << "; hint: reduce the time step, or check the fill and the wall meshes";
+    s << "; hint: reduce the time step, or check the fill and the wall meshes; an impact of soft beads (a pour)"
+       " can reach the limit without either, and a scene may raise it (max_overlap_percent)";
     problem.message = s.str();
   }
   // Beads that left the drum.

@@ -201,7 +201,8 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
   if (!root.IsMap()) throw InputError(file, 1, "", "a scene file is a YAML map of sections (name, drum, classes, ...)");
   Section top(root, file, "");
   top.allow_only({"name", "include", "materials", "pairs", "contact", "drum", "classes", "index_class", "fill",
-                  "settling", "rotation", "time_step", "duration", "output", "skin_mm", "reorder_every_rebuilds", "seed", "threads"});
+                  "settling", "rotation", "time_step", "duration", "output", "skin_mm", "max_overlap_percent", "reorder_every_rebuilds", "seed",
+                  "threads"});
   scene.name = top.has("name") ? top.text("name") : fs::path(file).stem().string();
   std::string resolved = text;
 
@@ -500,6 +501,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
     scene.output.checkpoint_wall_interval_s = o.number_or("checkpoint_wall_interval_s", 600, 0, 1e7, true, false, "s");
   }
   scene.skin_m = 1e-3 * top.number_or("skin_mm", 0.3, 0, 100, true, false, "mm");
+  scene.max_overlap_ratio = 1e-2 * top.number_or("max_overlap_percent", 5, 0, 50, true, false, "%");
   if (top.has("reorder_every_rebuilds"))
     scene.reorder_every_rebuilds = static_cast<int>(top.integer("reorder_every_rebuilds", 0, 1000000));
   if (top.has("seed")) scene.seed = static_cast<std::uint64_t>(top.integer("seed", 0, std::numeric_limits<long long>::max()));

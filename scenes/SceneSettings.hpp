@@ -121,6 +121,11 @@ struct Scene {
   DurationSettings duration;
   OutputSettings output;
   double skin_m = 3e-4;              // m, Verlet skin
+  // 1: the run stops (StepProblem::ExcessiveOverlap) once an overlap exceeds this fraction of
+  // the smaller diameter. A pour of soft beads can reach 5 % by impact alone (the paper bed
+  // at 0.9 m/s, docs/reliability.md), so a scene may raise it; above about 10 % Hertz's law no
+  // longer describes the contact.
+  double max_overlap_ratio = 0.05;
   std::uint64_t seed = 1;
   int reorder_every_rebuilds = 50;  // beads sorted by grid cell at every this many list builds; 0 = never
   int threads = 0;

@@ -50,6 +50,27 @@ TEST(Safety, ExcessiveOverlapStopsNamingBeadAndStep) {
   EXPECT_NE(p.message.find("worst contact is with bead 3"), std::string::npos) << p.message;
 }
 
+TEST(Safety, TheOverlapLimitIsTheWorldsSetting) {
+  // The same 12.5 % overlap passes under a 20 % limit (a scene's max_overlap_percent) and
+  // stops under 10 %, and the message says the limit in force.
+  for (const double limit : {0.20, 0.10}) {
+    WorldSettings s;
+    s.time_step_s = 1e-5;
+    s.containment = {0.02, 0.01};
+    s.max_overlap_ratio = limit;
+    PairTable t(1);
+    t.set(0, 0, {0.3, 0.5, 0.0});
+    World w(s, {ca()}, t);
+    w.add_bead(bead(3, 1e-3, {0, 0, 0}));
+    w.add_bead(bead(4, 0.8e-3, {1.6e-3, 0, 0}));
+    const StepProblem p = w.step();
+    EXPECT_EQ(static_cast<bool>(p), limit < 0.125) << limit;
+    if (p) {
+      EXPECT_NE(p.message.find("above the limit of 10 %"), std::string::npos) << p.message;
+    }
+  }
+}
+
 TEST(Safety, NotANumberStopsNamingTheBead) {
   World w = contained_world();
   w.add_bead(bead(5, 1e-3, {0, 0, 0}));

@@ -96,6 +96,20 @@ TEST(SceneReader, OtherBadValues) {
   EXPECT_EQ(parse_error("drum: [unclosed\n").line(), 2);
 }
 
+TEST(SceneReader, OverlapLimitReadsAsAFractionAndIsRangeChecked) {
+  EXPECT_DOUBLE_EQ(parse_scene(scene_text(), "ok.yaml", kScenes).max_overlap_ratio, 0.05);
+  const Scene raised = parse_scene(scene_text("name: t\n", "name: t\nmax_overlap_percent: 8\n"), "ok.yaml", kScenes);
+  EXPECT_DOUBLE_EQ(raised.max_overlap_ratio, 0.08);
+  for (const char* bad : {"0", "60", "lots"}) {
+    const InputError e = parse_error(scene_text("name: t\n", std::string("name: t\nmax_overlap_percent: ") + bad + "\n"));
+    EXPECT_EQ(e.key(), "max_overlap_percent") << bad;
+    EXPECT_EQ(e.line(), 2) << bad;
+    if (std::string(bad) != "lots") {
+      EXPECT_NE(std::string(e.what()).find("(0, 50]"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(SceneReader, MeshFilesFromAssetsResolveRelativeToScene) {
   const std::string t = scene_text("  generate: {diameter_mm: 100, depth_mm: 15}",
                                    "  mesh: {shell: ../assets/drum100/shell.stl, front: ../assets/drum100/front.stl, "
