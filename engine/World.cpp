@@ -126,40 +126,109 @@ StepProblem World::step() {
     update_contacts_and_forces();
     accumulate_forces();
   }
-  integrate_positions();
-  move_kinematic_bodies();
-  detect();
-  update_contacts_and_forces();
-  accumulate_forces();
-  integrate_velocities();
+  run_stages_of_step();
   ++step_;
   return observe();
 }
 
-void World::integrate_positions() {
+void World::run_stages_of_step() {
+  // The stages of a step that builds no lists (most steps) run in one parallel region: the
+  // same work per bead in the same order (the same bits) as the stage functions called one by
+  // one, without opening a region per stage (3.1 us each on the 2-core development VM: 6 % of
+  // drum100's 2-thread step, docs/performance.md). Whether the lists must be built is known
+  // only after the drift; a step that builds them leaves the region there and runs detect()
+  // and the later stages one by one.
   const double t0 = omp_get_wtime();
+  const int threads = omp_get_max_threads();
+  cut_thread_runs(threads);
+  prepare_force_stage(threads);
+  if (run_moves_.size() < static_cast<std::size_t>(threads)) run_moves_.resize(threads);
+  bool rebuild = false;
+  double worst = 0;
+  VelocityChecks checks;
+  double t_moved = t0, t_forces = t0, t_accumulated = t0;  // the master thread's clock, s
+#pragma omp parallel reduction(max : worst)
+  {
+    const int me = omp_get_thread_num(), team = omp_get_num_threads();
+    // The drift also writes the force stage's copy of the centres, so that the barrier below
+    // serves both (one barrier less per step).
+    run_moves_[me] = integrate_positions_run(me, team, packed_.data());
+#pragma omp barrier
+#pragma omp single
+    {
+      LargestMoves moves;
+      for (int t = 0; t < team; ++t) moves.merge(run_moves_[t]);
+      adopt_moves(moves);
+      t_moved = omp_get_wtime();
+      move_kinematic_bodies();
+      rebuild = rebuild_needed_ || skin_used_up();  // no region of its own: the moves are known
+      if (!rebuild) moves_known_ = false;  // as detect() leaves it
+    }  // (a barrier: every thread sees the answer)
+    if (!rebuild) {
+      worst = forces_run(me, team, true);
+#pragma omp barrier
+#pragma omp master
+      t_forces = omp_get_wtime();
+      // (every pair's second side is written before any bead sums them)
+      accumulate_run(me, team);
+#pragma omp master
+      t_accumulated = omp_get_wtime();
+      // The same beads as accumulate_run's, so no barrier between them.
+      const VelocityChecks mine = integrate_velocities_run(me, team);
+#pragma omp critical(tumble_velocity_checks)
+      checks.merge(mine);
+    }
+  }
+  times_.integrate += t_moved - t0;
+  if (rebuild) {
+    detect();
+    update_contacts_and_forces();
+    accumulate_forces();
+    integrate_velocities();
+    return;
+  }
+  const double t_end = omp_get_wtime();
+  last_max_overlap_ = worst;
+  adopt_checks(checks);
+  times_.forces += t_forces - t_moved;  // the move check and the wall transforms included
+  times_.accumulate += t_accumulated - t_forces;
+  times_.integrate += t_end - t_accumulated;
+}
+
+LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* centres) {
   const double dt = settings_.time_step_s, h = 0.5 * dt;
   const std::size_t n = beads_.size();
   auto& b = beads_;
   // The two largest moves since the last list build are found here, in the same pass (detect()).
   const bool track = x_at_build_.size() == n;
+  LargestMoves moves;
+  const auto [first, last] = runs_.beads(me, team, n);
+  const HalfKick kick(b, h);
+  Eigen::Vector3d* x = b.x.data();
+  const Eigen::Vector3d* v = b.v.data();
+  const Eigen::Vector3d* at_build = x_at_build_.data();
+  for (std::size_t i = first; i < last; ++i) {
+    kick(i);
+    x[i] += v[i] * dt;
+    if (track) moves.add((x[i] - at_build[i]).squaredNorm());
+  }
+  if (centres)
+    for (std::size_t i = first; i < last; ++i) centres[i] = {x[i].x(), x[i].y(), x[i].z(), b.radius[i]};
+  return moves;
+}
+
+void World::adopt_moves(const LargestMoves& moves) {
+  moves_ = moves;
+  moves_known_ = x_at_build_.size() == beads_.size();
+}
+
+void World::integrate_positions() {
+  const double t0 = omp_get_wtime();
   cut_thread_runs(omp_get_max_threads());
   LargestMoves moves;
 #pragma omp parallel reduction(largest_moves : moves)
-  {
-    const auto [first, last] = runs_.beads(omp_get_thread_num(), omp_get_num_threads(), n);
-    const HalfKick kick(b, h);
-    Eigen::Vector3d* x = b.x.data();
-    const Eigen::Vector3d* v = b.v.data();
-    const Eigen::Vector3d* at_build = x_at_build_.data();
-    for (std::size_t i = first; i < last; ++i) {
-      kick(i);
-      x[i] += v[i] * dt;
-      if (track) moves.add((x[i] - at_build[i]).squaredNorm());
-    }
-  }
-  moves_ = moves;
-  moves_known_ = track;
+  moves = integrate_positions_run(omp_get_thread_num(), omp_get_num_threads(), nullptr);
+  adopt_moves(moves);
   times_.integrate += omp_get_wtime() - t0;
 }
 
@@ -240,9 +309,27 @@ void World::fill_pair_constants() {
 }
 
 void World::update_contacts_and_forces() {
-  // The slot laws are chosen once here, so the loop below has them inlined.
-  std::visit([&](const auto& rolling, const auto& cohesion) { update_contacts_and_forces_with(rolling, cohesion); },
-             settings_.model.rolling, settings_.model.cohesion);
+  const double t0 = omp_get_wtime();
+  const int threads = omp_get_max_threads();
+  cut_thread_runs(threads);
+  prepare_force_stage(threads);
+  double worst = 0;
+#pragma omp parallel reduction(max : worst)
+  worst = forces_run(omp_get_thread_num(), omp_get_num_threads(), false);
+  last_max_overlap_ = worst;
+  times_.forces += omp_get_wtime() - t0;
+}
+
+void World::prepare_force_stage(int threads) {
+  if (force_scratch_.size() < static_cast<std::size_t>(threads)) force_scratch_.resize(threads);
+  packed_.resize(beads_.size());
+}
+
+double World::forces_run(int me, int team, bool centres_copied) {
+  // The slot laws are chosen here, once per thread and step, so the loop has them inlined.
+  return std::visit(
+      [&](const auto& rolling, const auto& cohesion) { return forces_run_with(rolling, cohesion, me, team, centres_copied); },
+      settings_.model.rolling, settings_.model.cohesion);
 }
 
 void World::cut_thread_runs(int threads) {
@@ -267,12 +354,13 @@ void World::cut_thread_runs(int threads) {
 }
 
 template <class Rolling, class Cohesion>
-void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion) {
-  // Each bead (static blocks of beads per thread) evaluates its own pairs (those where it is
+double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, int me, int team,
+                              bool centres_copied) {
+  // Each bead (thread me's run of blocks of beads) evaluates its own pairs (those where it is
   // the first bead, i < j) and its wall candidates, and sums them at once; the other side of
   // each pair is summed per bead in accumulate_forces. Every sum runs in a fixed order, so the
-  // result does not depend on the thread count.
-  const double t0 = omp_get_wtime();
+  // result does not depend on the thread count. Called by every thread of the team (it holds
+  // a barrier); returns the largest overlap over the smaller diameter of thread me's contacts.
   const double dt = settings_.time_step_s;
   auto& b = beads_;
   const LawOptions& options = settings_.model.options;
@@ -285,77 +373,71 @@ void World::update_contacts_and_forces_with(const Rolling& rolling, const Cohesi
   // Blocks of beads: their touching pairs are gathered first (a branch-free pass: the test is
   // unpredictable, and a mispredicted branch per candidate costs more than the test), then
   // evaluated kLanes at a time (engine/PairBatch.hpp), then summed per bead in pair order.
-  cut_thread_runs(omp_get_max_threads());
-  if (force_scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
-    force_scratch_.resize(omp_get_max_threads());
-  packed_.resize(n);
-#pragma omp parallel reduction(max : worst)
-  {
-    ForceScratch& scratch = force_scratch_[omp_get_thread_num()];
-    PackedPosition* packed = packed_.data();
-    const std::pair<int, int>* pair = pairs_.pair.data();
-    const int* first_start = pairs_.first_start.data();
-    std::uint8_t* was_touching = pairs_.touching.data();
-    // Each thread takes its run of blocks (engine/ThreadRuns.hpp; its partners stay mostly its
-    // own, in cache). A team smaller than asked for cuts its own runs.
-    const int me = omp_get_thread_num(), team = omp_get_num_threads();
-    if (!runs_.valid_for(n, team)) {
+  ForceScratch& scratch = force_scratch_[me];
+  PackedPosition* packed = packed_.data();
+  const std::pair<int, int>* pair = pairs_.pair.data();
+  const int* first_start = pairs_.first_start.data();
+  std::uint8_t* was_touching = pairs_.touching.data();
+  // Each thread takes its run of blocks (engine/ThreadRuns.hpp; its partners stay mostly its
+  // own, in cache). A team smaller than asked for cuts its own runs (a copy of the centres
+  // made by the team under the old runs still holds every bead).
+  if (!runs_.valid_for(n, team)) {
 #pragma omp barrier
 #pragma omp single
-      cut_thread_runs(team);
-    }
+    cut_thread_runs(team);
+  }
+  if (!centres_copied) {
     const auto [first, last] = runs_.beads(me, team, n);
     for (std::size_t i = first; i < last; ++i) packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
 #pragma omp barrier
     // (every bead's record is written before any block reads them)
-    const auto [first_block, last_block] = runs_.blocks(me);
-    const double run_start = omp_get_wtime();
-    for (std::size_t block = first_block; block < last_block; ++block) {
-      const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
-      const int k0 = first_start[i0], k1 = first_start[i1];
-      const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
-      if (scratch.touching.size() < room) {  // grows a few times, then never
-        scratch.touching.resize(room + room / 4);
-        scratch.force.resize(room + room / 4);
-        scratch.torque.resize(room + room / 4);
-      }
-      int* touching = scratch.touching.data();
-      int count = 0;
-      for (int k = k0; k < k1; ++k) {
-        const bool touch = spheres_overlap(packed[pair[k].first], packed[pair[k].second]);
-        touching[count] = k;
-        count += touch;
-        // One compare (was touching, is not): branching on touch itself would mispredict often.
-        if (was_touching[k] > static_cast<std::uint8_t>(touch)) [[unlikely]] {  // the contact broke: its history and forces go
-          was_touching[k] = 0;
-          pairs_.tangential_spring[k].setZero();
-          if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k].setZero();
-          auto& second = pairs_.second_side[pairs_.second_slot[k]];  // zeros: accumulate_forces sums every entry
-          second.force_on_i.setZero();
-          second.torque_on_j.setZero();
-        }
-      }
-      for (int q = 0; q < count; q += kLanes)
-        worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, options, dt, b, packed, pairs_, coefficients_of,
-                                                    touching + q, std::min(kLanes, count - q),
-                                                    scratch.force.data() + q, scratch.torque.data() + q));
-      int q = 0;
-      for (std::size_t i = i0; i < i1; ++i) {
-        Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
-        // Bead i's touching pairs: those among its candidates [first_start[i], first_start[i+1]).
-        for (const int k_end = first_start[i + 1]; q < count && touching[q] < k_end; ++q) {
-          f_i += scratch.force[q];
-          t_i += scratch.torque[q];
-        }
-        worst = std::max(worst, add_wall_contacts(rolling, cohesion, wall_spin, i, f_i, t_i));
-        b.force[i] = f_i;  // completed in accumulate_forces
-        b.torque[i] = t_i;
+  }
+  const auto [first_block, last_block] = runs_.blocks(me);
+  const double run_start = omp_get_wtime();
+  for (std::size_t block = first_block; block < last_block; ++block) {
+    const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
+    const int k0 = first_start[i0], k1 = first_start[i1];
+    const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
+    if (scratch.touching.size() < room) {  // grows a few times, then never
+      scratch.touching.resize(room + room / 4);
+      scratch.force.resize(room + room / 4);
+      scratch.torque.resize(room + room / 4);
+    }
+    int* touching = scratch.touching.data();
+    int count = 0;
+    for (int k = k0; k < k1; ++k) {
+      const bool touch = spheres_overlap(packed[pair[k].first], packed[pair[k].second]);
+      touching[count] = k;
+      count += touch;
+      // One compare (was touching, is not): branching on touch itself would mispredict often.
+      if (was_touching[k] > static_cast<std::uint8_t>(touch)) [[unlikely]] {  // the contact broke: its history and forces go
+        was_touching[k] = 0;
+        pairs_.tangential_spring[k].setZero();
+        if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k].setZero();
+        auto& second = pairs_.second_side[pairs_.second_slot[k]];  // zeros: accumulate_forces sums every entry
+        second.force_on_i.setZero();
+        second.torque_on_j.setZero();
       }
     }
-    scratch.seconds += omp_get_wtime() - run_start;
+    for (int q = 0; q < count; q += kLanes)
+      worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, options, dt, b, packed, pairs_, coefficients_of,
+                                                  touching + q, std::min(kLanes, count - q),
+                                                  scratch.force.data() + q, scratch.torque.data() + q));
+    int q = 0;
+    for (std::size_t i = i0; i < i1; ++i) {
+      Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
+      // Bead i's touching pairs: those among its candidates [first_start[i], first_start[i+1]).
+      for (const int k_end = first_start[i + 1]; q < count && touching[q] < k_end; ++q) {
+        f_i += scratch.force[q];
+        t_i += scratch.torque[q];
+      }
+      worst = std::max(worst, add_wall_contacts(rolling, cohesion, wall_spin, i, f_i, t_i));
+      b.force[i] = f_i;  // completed in accumulate_forces
+      b.torque[i] = t_i;
+    }
   }
-  last_max_overlap_ = worst;
-  times_.forces += omp_get_wtime() - t0;
+  scratch.seconds += omp_get_wtime() - run_start;
+  return worst;
 }
 
 template <class Rolling, class Cohesion>
@@ -428,60 +510,71 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
 }
 
 void World::accumulate_forces() {
-  // Gravity and the second side of each touching pair, per bead in pair order.
   const double t0 = omp_get_wtime();
-  auto& b = beads_;
-  const std::size_t n = b.size();
-  const Eigen::Vector3d g = settings_.gravity_m_s2;
   cut_thread_runs(omp_get_max_threads());
 #pragma omp parallel
-  {
-    const auto [first, last] = runs_.beads(omp_get_thread_num(), omp_get_num_threads(), n);
-    const int* second_start = pairs_.second_start.data();
-    const BeadPairList::SecondSide* second_side = pairs_.second_side.data();
-    for (std::size_t j = first; j < last; ++j) {
-      Eigen::Vector3d f = b.force[j], t = b.torque[j];
-      for (int e = second_start[j]; e < second_start[j + 1]; ++e) {
-        f -= second_side[e].force_on_i;  // a pair not touching holds zeros
-        t += second_side[e].torque_on_j;
-      }
-      b.force[j] = f + b.mass[j] * g;
-      b.torque[j] = t;
-    }
-  }
+  accumulate_run(omp_get_thread_num(), omp_get_num_threads());
   times_.accumulate += omp_get_wtime() - t0;
+}
+
+void World::accumulate_run(int me, int team) {
+  // Gravity and the second side of each touching pair, per bead in pair order.
+  auto& b = beads_;
+  const Eigen::Vector3d g = settings_.gravity_m_s2;
+  const auto [first, last] = runs_.beads(me, team, b.size());
+  const int* second_start = pairs_.second_start.data();
+  const BeadPairList::SecondSide* second_side = pairs_.second_side.data();
+  for (std::size_t j = first; j < last; ++j) {
+    Eigen::Vector3d f = b.force[j], t = b.torque[j];
+    for (int e = second_start[j]; e < second_start[j + 1]; ++e) {
+      f -= second_side[e].force_on_i;  // a pair not touching holds zeros
+      t += second_side[e].torque_on_j;
+    }
+    b.force[j] = f + b.mass[j] * g;
+    b.torque[j] = t;
+  }
 }
 
 void World::integrate_velocities() {
   const double t0 = omp_get_wtime();
+  cut_thread_runs(omp_get_max_threads());
+  VelocityChecks checks;
+#pragma omp parallel
+  {
+    const VelocityChecks mine = integrate_velocities_run(omp_get_thread_num(), omp_get_num_threads());
+#pragma omp critical(tumble_velocity_checks)
+    checks.merge(mine);
+  }
+  adopt_checks(checks);
+  times_.integrate += omp_get_wtime() - t0;
+}
+
+World::VelocityChecks World::integrate_velocities_run(int me, int team) {
   const double h = 0.5 * settings_.time_step_s;
   auto& b = beads_;
-  const std::size_t n = b.size();
   // observe()'s checks are found in the same pass: the first bead with a non-finite state and
   // whether any bead left the drum.
   const Containment& box = settings_.containment;
-  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
-  int outside = 0;
-  cut_thread_runs(omp_get_max_threads());
-#pragma omp parallel reduction(min : bad) reduction(max : outside)
-  {
-    const auto [first, last] = runs_.beads(omp_get_thread_num(), omp_get_num_threads(), n);
-    const HalfKick kick(b, h);
-    const Eigen::Vector3d* x = b.x.data();
-    const Eigen::Vector3d* v = b.v.data();
-    const Eigen::Vector3d* w = b.w.data();
-    const double* radius = b.radius.data();
-    for (std::size_t i = first; i < last; ++i) {
-      kick(i);
-      // a - a is 0 for a finite a and NaN otherwise: one test for the nine values, no branch.
-      const double probe = ((x[i] - x[i]) + (v[i] - v[i]) + (w[i] - w[i])).sum();
-      if (std::isnan(probe)) bad = std::min<std::int64_t>(bad, static_cast<std::int64_t>(i));
-      if (box.radius_m > 0 && outside_drum(x[i], radius[i])) outside = 1;
-    }
+  VelocityChecks checks;
+  const auto [first, last] = runs_.beads(me, team, b.size());
+  const HalfKick kick(b, h);
+  const Eigen::Vector3d* x = b.x.data();
+  const Eigen::Vector3d* v = b.v.data();
+  const Eigen::Vector3d* w = b.w.data();
+  const double* radius = b.radius.data();
+  for (std::size_t i = first; i < last; ++i) {
+    kick(i);
+    // a - a is 0 for a finite a and NaN otherwise: one test for the nine values, no branch.
+    const double probe = ((x[i] - x[i]) + (v[i] - v[i]) + (w[i] - w[i])).sum();
+    if (std::isnan(probe)) checks.first_non_finite = std::min<std::int64_t>(checks.first_non_finite, i);
+    if (box.radius_m > 0 && outside_drum(x[i], radius[i])) checks.any_outside = true;
   }
-  first_non_finite_ = bad;
-  any_outside_ = outside != 0;
-  times_.integrate += omp_get_wtime() - t0;
+  return checks;
+}
+
+void World::adopt_checks(const VelocityChecks& checks) {
+  first_non_finite_ = checks.first_non_finite;
+  any_outside_ = checks.any_outside;
 }
 
 bool World::outside_drum(const Eigen::Vector3d& x, double radius) const {

@@ -24,6 +24,7 @@
 #include "engine/WorldSettings.hpp"
 #include "engine/WorldState.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -147,8 +148,32 @@ class World {
   // carrying the history over, and fills the per-pair constants.
   void adopt_found_lists();
   void fill_pair_constants();
+  // The stages of one step (step()): in one parallel region unless the step builds its lists.
+  void run_stages_of_step();
+  // Each per-bead stage as run by thread me of a team of team threads (its run of beads,
+  // runs_); the stage functions above call them in a region of their own, run_stages_of_step()
+  // in one region for the whole step.
+  // centres: where to write the force stage's copy of the new centres (nullptr: nowhere).
+  LargestMoves integrate_positions_run(int me, int team, PackedPosition* centres);
+  void adopt_moves(const LargestMoves& moves);  // the team's two largest moves, for detect()
+  void prepare_force_stage(int threads);        // per-thread scratch and the centres' copy sized
+  // Returns the largest overlap ratio. centres_copied: the team wrote packed_ for the present
+  // centres and passed a barrier since (else it copies them and holds a barrier).
+  double forces_run(int me, int team, bool centres_copied);
   template <class Rolling, class Cohesion>
-  void update_contacts_and_forces_with(const Rolling& rolling, const Cohesion& cohesion);
+  double forces_run_with(const Rolling& rolling, const Cohesion& cohesion, int me, int team, bool centres_copied);
+  void accumulate_run(int me, int team);
+  // What integrate_velocities finds for observe(), per thread and merged.
+  struct VelocityChecks {
+    std::int64_t first_non_finite = std::numeric_limits<std::int64_t>::max();  // bead index
+    bool any_outside = false;
+    void merge(const VelocityChecks& o) {
+      first_non_finite = std::min(first_non_finite, o.first_non_finite);
+      any_outside = any_outside || o.any_outside;
+    }
+  };
+  VelocityChecks integrate_velocities_run(int me, int team);
+  void adopt_checks(const VelocityChecks& checks);
   // Cuts runs_ for a team of threads, unless it is cut for them and the present lists.
   void cut_thread_runs(int threads);
   template <class Rolling, class Cohesion>
@@ -193,7 +218,9 @@ class World {
   static constexpr std::size_t kForceBlock = 64;  // beads per block of the force stage
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
+  std::vector<LargestMoves> run_moves_;  // run_stages_of_step(): each thread's two largest moves
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
+                                        // (or by the drift, in run_stages_of_step)
 };
 
 }  // namespace tumble

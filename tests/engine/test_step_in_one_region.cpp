@@ -1,0 +1,58 @@
+// World::step() runs a step that builds no lists in one parallel region
+// (World::run_stages_of_step); calling the stage functions one by one must give the same bits,
+// on 1 and 2 threads, through list builds, bead reorders and the step's wall transforms.
+#include "TestWorlds.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+using namespace tumble;
+using namespace tumble::test;
+
+namespace {
+
+void step_stage_by_stage(World& w) {
+  w.integrate_positions();
+  w.move_kinematic_bodies();
+  w.detect();
+  w.update_contacts_and_forces();
+  w.accumulate_forces();
+  w.integrate_velocities();
+  // step() also counts the step; observe() would report the same problems.
+}
+
+bool same_bits(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Eigen::Vector3d)) == 0;
+}
+
+}  // namespace
+
+TEST(StepInOneRegion, EqualsTheStagesCalledOneByOne) {
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    // Reorders every 2 list builds, so that the region path meets reordered beads often.
+    const auto often = [](WorldSettings& s) { s.reorder_every_rebuilds = 2; };
+    World fused = drum_bed_world(3, often), staged = drum_bed_world(3, often);
+    ASSERT_FALSE(fused.step());  // the first step also evaluates F(0): both take it through step()
+    ASSERT_FALSE(staged.step());
+    std::int64_t builds_before = staged.diagnostics().rebuilds;
+    for (int s = 0; s < 800; ++s) {
+      ASSERT_FALSE(fused.step()) << s;
+      step_stage_by_stage(staged);
+      ASSERT_FALSE(staged.observe()) << s;
+    }
+    EXPECT_TRUE(same_bits(fused.beads().x, staged.beads().x)) << threads << " threads";
+    EXPECT_TRUE(same_bits(fused.beads().v, staged.beads().v)) << threads << " threads";
+    EXPECT_TRUE(same_bits(fused.beads().w, staged.beads().w)) << threads << " threads";
+    EXPECT_TRUE(same_bits(fused.beads().force, staged.beads().force)) << threads << " threads";
+    EXPECT_EQ(fused.diagnostics().rebuilds, staged.diagnostics().rebuilds);
+    EXPECT_EQ(fused.diagnostics().bead_contacts, staged.diagnostics().bead_contacts);
+    EXPECT_DOUBLE_EQ(fused.diagnostics().max_overlap_ratio, staged.diagnostics().max_overlap_ratio);
+    // The run built its lists (the region's other way out) and took steps without (the region).
+    EXPECT_GT(staged.diagnostics().rebuilds - builds_before, 10);
+    EXPECT_LT(staged.diagnostics().rebuilds - builds_before, 700);
+    EXPECT_GT(fused.diagnostics().bead_contacts, 50);
+  }
+}
