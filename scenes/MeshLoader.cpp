@@ -1,6 +1,7 @@
 #include "scenes/MeshLoader.hpp"
 
 #include "scenes/InputError.hpp"
+#include "scenes/PlyCheck.hpp"
 
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
@@ -41,56 +42,6 @@ bool degenerate(const TriangleMesh& m, const std::array<int, 3>& t) {
   return (b - a).cross(c - a).norm() <= 1e-12 * longest2;
 }
 
-// assimp's PLY reader can block for ever on a malformed header (found by fuzz_mesh: an
-// element line with extra fields). PLY headers are checked here first, line by line, and
-// anything but the vertex / face / edge elements with scalar or list properties is refused.
-// assimp picks its PLY reader by the extension alone, whatever the first line says (found by
-// fuzz_mesh: a '.ply' file starting 'pLy' hung it), so a '.ply' file must start with the magic
-// line 'ply' and its header is always checked.
-void check_ply_header(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  const auto fail = [&](int n, const std::string& why) { throw InputError(path, n, "", "PLY header: " + why); };
-  std::getline(in, line);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != "ply") fail(1, "a PLY file must begin with the line 'ply'");
-  static const std::set<std::string> types = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
-                                              "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
-  bool in_element = false;
-  for (int n = 2; n <= 1000; ++n) {
-    if (!std::getline(in, line)) fail(n, "the file ends before 'end_header'");
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream s(line);
-    std::vector<std::string> f;
-    for (std::string w; s >> w;) f.push_back(w);
-    if (f.empty()) fail(n, "empty header line");
-    if (f[0] == "end_header") return;
-    if (f[0] == "comment" || f[0] == "obj_info") continue;
-    if (f[0] == "format") {
-      if (f.size() != 3 || (f[1] != "ascii" && f[1] != "binary_little_endian" && f[1] != "binary_big_endian"))
-        fail(n, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
-      continue;
-    }
-    if (f[0] == "element") {
-      if (f.size() != 3 || (f[1] != "vertex" && f[1] != "face" && f[1] != "edge"))
-        fail(n, "expected 'element vertex|face|edge COUNT', found '" + line.substr(0, 60) + "'");
-      if (f[2].find_first_not_of("0123456789") != std::string::npos || f[2].size() > 10)
-        fail(n, "element count must be a whole number, found '" + f[2] + "'");
-      in_element = true;
-      continue;
-    }
-    if (f[0] == "property") {
-      if (!in_element) fail(n, "property before any element");
-      const bool list = f.size() == 5 && f[1] == "list" && types.count(f[2]) && types.count(f[3]);
-      const bool scalar = f.size() == 3 && types.count(f[1]);
-      if (!list && !scalar) fail(n, "expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
-      continue;
-    }
-    fail(n, "unknown header line '" + line.substr(0, 60) + "'");
-  }
-  fail(1000, "no 'end_header' within 1000 lines");
-}
-
 }  // namespace
 
 std::vector<TriangleMesh> load_meshes(const std::string& path, double metres_per_unit) {
@@ -115,7 +66,7 @@ std::vector<TriangleMesh> load_meshes(const std::string& path, double metres_per
   if (ext != ".stl" && ext != ".obj" && ext != ".ply")
     throw InputError(path, 0, "", std::string("mesh format '").append(ext).append(
                                       "' is not supported: the file name must end in .stl, .obj or .ply"));
-  if (ext == ".ply") check_ply_header(path);
+  if (ext == ".ply") check_ply_file(path);
 
   Assimp::Importer importer;
   // Drop normals (and everything else but positions and faces) before welding, so that

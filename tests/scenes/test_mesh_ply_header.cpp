@@ -1,4 +1,5 @@
-// PLY headers are checked before assimp reads them (assimp blocks for ever on some).
+// PLY files are checked before assimp reads them (scenes/PlyCheck.hpp): assimp blocks for ever
+// on some malformed headers and allocates without bound on some bodies.
 #include "scenes/InputError.hpp"
 #include "scenes/MeshLoader.hpp"
 
@@ -27,7 +28,9 @@ void expect_refused(const std::string& path, const std::string& needle, int line
     FAIL() << "no error for " << path;
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
-    if (line > 0) EXPECT_EQ(e.line(), line);
+    if (line > 0) {
+      EXPECT_EQ(e.line(), line);
+    }
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
 }
@@ -81,4 +84,53 @@ TEST(MeshFormat, OnlyStlObjAndPlyAreRead) {
                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
   EXPECT_EQ(load_mesh(upper, 1.0).triangles.size(), 1u);
+}
+
+TEST(PlyBody, AFaceListingAHugeCountIsRefusedBeforeAssimpAllocates) {
+  // fuzz_mesh's case (CI, 17 December): 274 bytes whose fourth face claims 2.2e35 indices;
+  // assimp's reader grew to 2.2 GB on it.
+  const auto path = (std::filesystem::temp_directory_path() / "tumble_huge_list.ply").string();
+  std::ofstream(path, std::ios::binary)
+      << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n"
+         "3 0 2 1\n3 0 1 3\n3 0 3 2\n222222222222222222222222222222222222223 1 2 3\n";
+  expect_refused(path, "face 3 lists 22222222222222222222...", 17);
+  expect_refused(path, "a list holds 0 to 1000", 17);
+}
+
+TEST(PlyBody, ABodyShorterThanItsHeaderIsRefused) {
+  const auto path = (std::filesystem::temp_directory_path() / "tumble_short_body.ply").string();
+  std::ofstream(path, std::ios::binary)
+      << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  expect_refused(path, "ends before face 1 (the header promises 2)", 14);
+  const auto few = (std::filesystem::temp_directory_path() / "tumble_few_indices.ply").string();
+  std::ofstream(few, std::ios::binary)
+      << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n";
+  expect_refused(few, "lists 3 entries but holds fewer", 13);
+}
+
+namespace {
+// A binary little-endian PLY triangle whose face list count is `count` (a uint), with
+// `indices` indices written after it.
+std::string write_binary_ply(const std::string& name, std::uint32_t count, int indices) {
+  const auto path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream f(path, std::ios::binary);
+  f << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  f.write(reinterpret_cast<const char*>(v), sizeof v);
+  const unsigned char c[4] = {static_cast<unsigned char>(count), static_cast<unsigned char>(count >> 8),
+                              static_cast<unsigned char>(count >> 16), static_cast<unsigned char>(count >> 24)};
+  f.write(reinterpret_cast<const char*>(c), 4);
+  for (std::int32_t k = 0; k < indices; ++k) f.write(reinterpret_cast<const char*>(&k), 4);
+  return path;
+}
+}  // namespace
+
+TEST(PlyBody, BinaryListsAreCheckedToo) {
+  EXPECT_EQ(load_mesh(write_binary_ply("tumble_bin_ok.ply", 3, 3), 1.0).triangles.size(), 1u);
+  expect_refused(write_binary_ply("tumble_bin_huge.ply", 4000000000u, 3), "face 0 lists 4000000000 entries");
+  expect_refused(write_binary_ply("tumble_bin_short.ply", 3, 2), "ends inside face 0");
 }
