@@ -25,6 +25,9 @@ struct PlyProperty {
   bool list = false;
   std::string count_type;  // list only
   std::string type;        // the scalar's, or the list entries'
+  int count_size = 0;      // bytes of the list count (list only)
+  int size = 0;            // bytes of the scalar, or of one list entry
+  bool count_signed = false;
 };
 
 struct PlyElement {
@@ -85,7 +88,17 @@ PlyHeader read_header(std::istream& in, const std::string& path) {
       if (!list && !scalar) fail(n, "expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
       if (list && (f[2] == "float" || f[2] == "float32" || f[2] == "double" || f[2] == "float64"))
         fail(n, "a list's count type must be an integer type, found '" + f[2] + "'");
-      h.elements.back().properties.push_back(list ? PlyProperty{true, f[2], f[3]} : PlyProperty{false, "", f[1]});
+      PlyProperty p;
+      p.list = list;
+      p.count_type = list ? f[2] : "";
+      p.type = list ? f[3] : f[1];
+      p.size = types.at(p.type);
+      if (list) {
+        p.count_size = types.at(p.count_type);
+        p.count_signed = p.count_type == "char" || p.count_type == "int8" || p.count_type == "short" ||
+                         p.count_type == "int16" || p.count_type == "int" || p.count_type == "int32";
+      }
+      h.elements.back().properties.push_back(p);
       continue;
     }
     fail(n, "unknown header line '" + line.substr(0, 60) + "'");
@@ -95,12 +108,9 @@ PlyHeader read_header(std::istream& in, const std::string& path) {
 }
 
 // A list count read from a binary body (an integer type of 1, 2 or 4 bytes).
-long long binary_count(const unsigned char* p, const std::string& type, bool big_endian) {
-  const int size = type_sizes().at(type);
+long long binary_count(const unsigned char* p, int size, bool is_signed, bool big_endian) {
   std::uint32_t u = 0;
   for (int b = 0; b < size; ++b) u |= static_cast<std::uint32_t>(p[big_endian ? b : size - 1 - b]) << (8 * (size - 1 - b));
-  const bool is_signed = type == "char" || type == "int8" || type == "short" || type == "int16" || type == "int" ||
-                         type == "int32";
   if (!is_signed) return static_cast<long long>(u);
   if (size == 1) return static_cast<std::int8_t>(u);
   if (size == 2) return static_cast<std::int16_t>(u);
@@ -137,9 +147,9 @@ void check_ply_file(const std::string& path) {
             throw InputError(path, line, "", "PLY body: " + e.name + " " + std::to_string(r) +
                                                  ": a list count must be a whole number, found '" +
                                                  value.substr(0, 20) + "'");
-          if (value.size() > 6 || std::stoll(value) > kMaxPlyListEntries)
+          const long long count = value.size() > 6 ? kMaxPlyListEntries + 1 : std::stoll(value);
+          if (count > kMaxPlyListEntries)
             list_too_long(line, e, r, value.substr(0, 20) + (value.size() > 20 ? "..." : ""));
-          const long long count = std::stoll(value);
           for (long long k = 0; k < count; ++k)
             if (!(s >> value))
               throw InputError(path, line, "", "PLY body: " + e.name + " " + std::to_string(r) + " lists " +
@@ -161,16 +171,16 @@ void check_ply_file(const std::string& path) {
     for (long long r = 0; r < e.count; ++r)
       for (const PlyProperty& p : e.properties) {
         if (!p.list) {
-          at += static_cast<std::size_t>(type_sizes().at(p.type));
+          at += static_cast<std::size_t>(p.size);
           if (at > body.size()) ends(e, r);
           continue;
         }
-        const std::size_t count_size = static_cast<std::size_t>(type_sizes().at(p.count_type));
+        const std::size_t count_size = static_cast<std::size_t>(p.count_size);
         if (at + count_size > body.size()) ends(e, r);
-        const long long count = binary_count(bytes + at, p.count_type, big);
+        const long long count = binary_count(bytes + at, p.count_size, p.count_signed, big);
         at += count_size;
         if (count < 0 || count > kMaxPlyListEntries) list_too_long(0, e, r, std::to_string(count));
-        at += static_cast<std::size_t>(count) * static_cast<std::size_t>(type_sizes().at(p.type));
+        at += static_cast<std::size_t>(count) * static_cast<std::size_t>(p.size);
         if (at > body.size()) ends(e, r);
       }
 }
