@@ -1,9 +1,10 @@
 // Engine throughput on a settled, rotating bed: particle-steps per second with 1 and 2
 // threads, alternating (1 2 1 2 ...), median of the repeats, and each stage's share of the
 // step. Usage: bench_engine SCENE [SCENE...] [--steps N] [--repeats R] [--threads 1,2]
-// [--settle S] [--warmup-steps W] [--skins-mm a,b,c].
+// [--settle S] [--warmup-steps W] [--skins-mm a,b,c] [--bead-skins MIN,MAX,LOOKAHEAD].
 // - --skins-mm: every repeat measures each skin in turn (a b c a b c ...) on the same rotating
-//   bed, and each row says how often it rebuilt.
+//   bed, and each row says how often it rebuilt. --bead-skins adds per-bead skins
+//   (engine/BeadSkins.hpp: MIN_MM, MAX_MM, LOOKAHEAD_MS) to the skins measured in turn.
 // - Several scenes: all are set up first (in one process), then every repeat measures each
 //   scene in turn for each thread count and skin, so the scenes of one round meet the same
 //   phase of a noisy machine. A second table gives each scene's cost per bead-step against the
@@ -76,6 +77,14 @@ struct BenchOptions {
   double skin_mm = -1;              // the Verlet skin, mm
   int warmup_steps = 500;           // rotating steps before the first measurement
   std::vector<double> skins_mm;     // skins compared in every repeat, mm
+  std::vector<double> bead_skins;   // per-bead skins compared too: min mm, max mm, lookahead ms
+};
+
+// One skin setting measured in turn: a uniform skin, or per-bead skins.
+struct SkinChoice {
+  double skin_m = 0;
+  PerBeadSkinSettings per_bead;
+  std::string label;
 };
 
 // Reads, builds, settles and warms up one bed; 0, or 1 when settling or the warm-up failed.
@@ -103,6 +112,11 @@ int main(int argc, char** argv) {
   app.add_option("--skins-mm", o.skins_mm, "skins to compare, mm, measured in turn in every repeat (same physics)")
       ->delimiter(',')
       ->check(CLI::Range(1e-3, 100.0));
+  app.add_option("--bead-skins", o.bead_skins,
+                 "per-bead skins to compare with the uniform ones: MIN_MM,MAX_MM,LOOKAHEAD_MS[,MIN_MM,...] "
+                 "(same physics)")
+      ->delimiter(',')
+      ->expected(3, 300);
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);
@@ -161,24 +175,50 @@ int run(BenchOptions o) {
   const std::vector<std::string>& scene_files = o.scene_files;
   const int steps = o.steps, repeats = o.repeats;
   const std::vector<int>& threads = o.threads;
-  std::vector<double>& skins_mm = o.skins_mm;
   std::vector<Bed> beds(scene_files.size());
   for (std::size_t b = 0; b < beds.size(); ++b)
     if (const int failed = set_up(o, scene_files[b], beds[b])) return failed;
-  // Measurement keys: (scene, threads, skin in mm); the first scene's skin when --skins-mm is
-  // not given.
-  using Key = std::tuple<std::size_t, int, double>;
-  if (skins_mm.empty()) skins_mm.push_back(1e3 * beds[0].sim->world().settings().finder.skin_m);
+  // Measurement keys: (scene, threads, skin choice); the first scene's skin setting when
+  // neither --skins-mm nor --bead-skins is given.
+  using Key = std::tuple<std::size_t, int, std::size_t>;
+  std::vector<SkinChoice> skins;
+  const auto label_of = [](const SkinChoice& c) {
+    char buf[96];
+    if (c.per_bead.enabled)
+      std::snprintf(buf, sizeof buf, "per bead %.3g-%.3g, %.3g ms", 1e3 * c.per_bead.min_m, 1e3 * c.per_bead.max_m,
+                    1e3 * c.per_bead.lookahead_s);
+    else
+      std::snprintf(buf, sizeof buf, "%.3g", 1e3 * c.skin_m);
+    return std::string(buf);
+  };
+  const WorldSettings& first_settings = beds[0].sim->world().settings();
+  for (double mm : o.skins_mm) skins.push_back({1e-3 * mm, {}, ""});
+  if (o.bead_skins.size() % 3 != 0) throw std::invalid_argument("--bead-skins: give MIN_MM,MAX_MM,LOOKAHEAD_MS triples");
+  for (std::size_t k = 0; k < o.bead_skins.size(); k += 3) {
+    SkinChoice c{first_settings.finder.skin_m, {}, ""};
+    c.per_bead.enabled = true;
+    c.per_bead.min_m = 1e-3 * o.bead_skins[k];
+    c.per_bead.max_m = 1e-3 * o.bead_skins[k + 1];
+    c.per_bead.lookahead_s = 1e-3 * o.bead_skins[k + 2];
+    validate(c.per_bead);
+    skins.push_back(c);
+  }
+  if (skins.empty()) skins.push_back({first_settings.finder.skin_m, first_settings.per_bead_skin, ""});
+  for (SkinChoice& c : skins) c.label = label_of(c);
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
   for (int r = 0; r < repeats; ++r)
     for (int t : threads)
-      for (double skin : skins_mm)
+      for (std::size_t c = 0; c < skins.size(); ++c)
         for (std::size_t b = 0; b < beds.size(); ++b) {
           World& w = beds[b].sim->world();
-          const Key key{b, t, skin};
-          if (std::abs(1e3 * w.settings().finder.skin_m - skin) > 1e-12) w.set_skin(1e-3 * skin);
+          const Key key{b, t, c};
+          if (skins.size() > 1 || w.settings().finder.skin_m != skins[c].skin_m ||
+              w.settings().per_bead_skin.enabled != skins[c].per_bead.enabled) {
+            w.set_skin(skins[c].skin_m);
+            w.set_per_bead_skin(skins[c].per_bead);
+          }
           omp_set_num_threads(t);
           const std::int64_t builds0 = w.diagnostics().rebuilds;
           const StageTimes before = w.stage_times();
@@ -207,9 +247,9 @@ int run(BenchOptions o) {
   std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe | skin mm | steps per build |\n", repeats);
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t b = 0; b < beds.size(); ++b)
-    for (double skin : skins_mm)
+    for (std::size_t c = 0; c < skins.size(); ++c)
       for (int t : threads) {
-        const Key key{b, t, skin};
+        const Key key{b, t, c};
         std::string runs;
         for (double x : rate[key]) {
           char buf[32];
@@ -219,20 +259,21 @@ int run(BenchOptions o) {
         const StageTimes& d = stage_sum[key];
         const double tot = d.integrate + d.detect + d.forces + d.accumulate + d.observe;
         const double per_build = builds[key] > 0 ? static_cast<double>(repeats) * steps / builds[key] : 0.0;
-        std::printf("| %s | %zu | %d | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.3g | %.1f |\n",
+        std::printf("| %s | %zu | %d | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %s | %.1f |\n",
                     beds[b].scene.name.c_str(), beds[b].sim->world().beads().size(), t, median(rate[key]) / 1e6,
                     runs.c_str(), median(cpu_rate[key]) / 1e6, 100 * d.detect / tot, 100 * d.forces / tot,
-                    100 * d.accumulate / tot, 100 * d.integrate / tot, 100 * d.observe / tot, skin, per_build);
+                    100 * d.accumulate / tot, 100 * d.integrate / tot, 100 * d.observe / tot, skins[c].label.c_str(),
+                    per_build);
       }
   if (beds.size() > 1) {
     std::printf("\n| scene | beads | threads | skin mm | us per bead-step (median) | against %s: median of the rounds' ratios | the rounds' ratios |\n",
                 beds[0].scene.name.c_str());
     std::printf("|---|---|---|---|---|---|---|\n");
     for (int t : threads)
-      for (double skin : skins_mm)
+      for (std::size_t c = 0; c < skins.size(); ++c)
         for (std::size_t b = 0; b < beds.size(); ++b) {
-          const auto& mine = rate[Key{b, t, skin}];
-          const auto& first = rate[Key{0, t, skin}];
+          const auto& mine = rate[Key{b, t, c}];
+          const auto& first = rate[Key{0, t, c}];
           std::vector<double> ratios;
           std::string list;
           for (std::size_t r = 0; r < mine.size(); ++r) {
@@ -241,8 +282,9 @@ int run(BenchOptions o) {
             std::snprintf(buf, sizeof buf, "%s%.3f", list.empty() ? "" : " ", ratios.back());
             list += buf;
           }
-          std::printf("| %s | %zu | %d | %.3g | %.4f | %.3f | %s |\n", beds[b].scene.name.c_str(),
-                      beds[b].sim->world().beads().size(), t, skin, 1e6 / median(mine), median(ratios), list.c_str());
+          std::printf("| %s | %zu | %d | %s | %.4f | %.3f | %s |\n", beds[b].scene.name.c_str(),
+                      beds[b].sim->world().beads().size(), t, skins[c].label.c_str(), 1e6 / median(mine),
+                      median(ratios), list.c_str());
         }
   }
   rusage ru{};

@@ -13,3 +13,6 @@ rotation: {speed_rpm: 3}
 time_step: {rayleigh_fraction: 0.4}
 duration: {seconds: 120}
 seed: 1
+# Per-bead skins (engine/BeadSkins.hpp): the same contacts as any skin, with 3 times fewer list
+# builds than one 0.45 mm skin on the flowing bed (docs/performance.md, "Per-bead skins").
+skin_per_bead: {min_mm: 0.08, max_mm: 0.8, lookahead_ms: 3}

@@ -4,12 +4,13 @@
 # times one whole revolution (20 s at 3 rpm = 418,981 steps of 4.7735e-5 s) on THREADS threads
 # (default 2), and the 2 minutes (2,513,886 steps) are projected from that rate.
 # Usage: bench/paper_revolution.sh [THREADS [SKIN_MM]]   Log: bench/results/paper-revolution-*.txt
-# SKIN_MM: the Verlet skin (default: the scene's, 0.3 mm); it changes the candidates only.
+# SKIN_MM: one uniform Verlet skin instead of the scene's per-bead skins (engine/BeadSkins.hpp);
+# it changes the candidates and the list builds only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 threads=${1:-2}
 skin=()
-[ -n "${2:-}" ] && skin=(--skin-mm "$2")
+[ -n "${2:-}" ] && skin=(--skins-mm "$2")
 bench=build/bench/bench_engine
 [ -x $bench ] || { echo "build first: scripts/build.sh" >&2; exit 2; }
 mkdir -p bench/results

@@ -228,6 +228,7 @@ struct BulletContactFinder::Impl {
   std::vector<double> clearance;
   std::vector<double> bead_travel;             // per bead: the sum of its moves between list builds, m
   std::vector<Eigen::Vector3d> x_at_rebuild;   // per bead: its centre at the last list build
+  std::vector<double> reach;                   // per bead: radius + its own skin (per-bead skins), m
   std::vector<std::pair<btVector3, btVector3>> wall_boxes;
 
   // Whether the clearance bookkeeping describes these n beads (else it starts afresh).
@@ -350,18 +351,29 @@ void BulletContactFinder::permute_beads(const std::vector<int>& order) {
   m.x_at_rebuild.swap(x);
 }
 
-void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
-                                  std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls) {
+void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& bead_radius,
+                                  std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls,
+                                  const std::vector<double>* bead_skin) {
   Impl& m = *impl_;
   const double half_skin = m.settings.skin_m / 2;
   const double skin = m.settings.skin_m;
   const std::size_t n = x.size();
+  // With per-bead skins, every test below sees each bead as a sphere fattened by its own skin
+  // (its reach), pairs get no skin beyond that, and walls keep the settings' skin.
+  double pair_skin = skin;
+  if (bead_skin) {
+    if (bead_skin->size() != n) throw std::invalid_argument("rebuild: one skin per bead");
+    m.reach.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m.reach[i] = bead_radius[i] + (*bead_skin)[i];
+    pair_skin = 0;
+  }
+  const std::vector<double>& radius = bead_skin ? m.reach : bead_radius;
   bead_pairs.clear();
   auto& cand = m.wall_scratch;
   cand.clear();
   const bool grid = m.settings.bead_pairs == BeadPairMethod::CellGrid;
   if (grid) {
-    m.grid.find(x, radius, skin, bead_pairs);
+    m.grid.find(x, radius, pair_skin, bead_pairs);
     // Bead-wall candidates come from a box test in the narrowing loop below.
     m.wall_boxes.resize(m.walls.size());
     for (std::size_t b = 0; b < m.walls.size(); ++b) m.wall_aabb(*m.walls[b], m.wall_boxes[b].first, m.wall_boxes[b].second);
@@ -398,7 +410,7 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
       if (!a->wall && !b->wall) {
         // The pair cache keeps stale pairs for a while: always test the true distance.
         const int i = std::min(a->index, b->index), j = std::max(a->index, b->index);
-        const double reach = radius[i] + radius[j] + skin;
+        const double reach = radius[i] + radius[j] + pair_skin;
         const Eigen::Vector3d d = x[i] - x[j];
         if (spheres_within(d.x(), d.y(), d.z(), reach)) bead_pairs.emplace_back(i, j);
       } else {

@@ -91,8 +91,12 @@ class BulletContactFinder {
   // each with the mesh triangles within the skin (in the body frame: they stay valid while
   // the bead's move and the wall's add up to less than the skin, which is when the engine
   // rebuilds).
+  // bead_skin (per bead, m; engine/BeadSkins.hpp) replaces the one skin for bead pairs: a pair
+  // is kept when its gap is below bead_skin[i] + bead_skin[j], a bead-wall candidate when its
+  // gap is below bead_skin[i] + the settings' skin (the walls' allowance).
   void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
-               std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls);
+               std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls,
+               const std::vector<double>* bead_skin = nullptr);
   // Drops all bead proxies (after beads were removed); the next rebuild recreates them.
   void reset_beads();
   // A new skin (m, > 0) for the next rebuilds; the present lists stay as they are, and the

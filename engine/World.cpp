@@ -48,6 +48,8 @@ World::World(const WorldSettings& settings, std::vector<Material> materials, Pai
       finder_(std::make_unique<BulletContactFinder>(settings.finder)) {
   if (!(settings_.time_step_s > 0)) throw std::invalid_argument("time step must be > 0");
   if (!(settings_.finder.skin_m > 0)) throw std::invalid_argument("skin must be > 0");
+  validate(settings_.per_bead_skin);
+  finder_->set_skin(walls_skin());
   if (pair_table_.materials() != materials_.size())
     throw std::invalid_argument("pair table size differs from the number of materials");
   const std::size_t nm = materials_.size();
@@ -105,8 +107,20 @@ void World::set_time_step(double dt_s) {
 void World::set_skin(double skin_m) {
   if (!(skin_m > 0) || !std::isfinite(skin_m)) throw std::invalid_argument("skin must be finite and > 0");
   settings_.finder.skin_m = skin_m;
-  finder_->set_skin(skin_m);
+  finder_->set_skin(walls_skin());
   rebuild_needed_ = true;
+}
+
+void World::set_per_bead_skin(const PerBeadSkinSettings& skins) {
+  validate(skins);
+  settings_.per_bead_skin = skins;
+  finder_->set_skin(walls_skin());
+  rebuild_needed_ = true;
+}
+
+double World::walls_skin() const {
+  const PerBeadSkinSettings& p = settings_.per_bead_skin;
+  return p.enabled ? p.wall_m : settings_.finder.skin_m;
 }
 
 void World::forget_wall_histories() {
@@ -207,10 +221,19 @@ LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* ce
   Eigen::Vector3d* x = b.x.data();
   const Eigen::Vector3d* v = b.v.data();
   const Eigen::Vector3d* at_build = x_at_build_.data();
-  for (std::size_t i = first; i < last; ++i) {
-    kick(i);
-    x[i] += v[i] * dt;
-    if (track) moves.add((x[i] - at_build[i]).squaredNorm());
+  if (track && settings_.per_bead_skin.enabled && bead_skin_.size() == n) {
+    const double* skin = bead_skin_.data();
+    for (std::size_t i = first; i < last; ++i) {
+      kick(i);
+      x[i] += v[i] * dt;
+      moves.add_excess((x[i] - at_build[i]).norm() - skin[i]);
+    }
+  } else {
+    for (std::size_t i = first; i < last; ++i) {
+      kick(i);
+      x[i] += v[i] * dt;
+      if (track) moves.add((x[i] - at_build[i]).squaredNorm());  // (a rebuild is due when per-bead skins lack)
+    }
   }
   if (centres)
     for (std::size_t i = first; i < last; ++i) centres[i] = {x[i].x(), x[i].y(), x[i].z(), b.radius[i]};
@@ -240,13 +263,21 @@ void World::move_kinematic_bodies() {
 
 bool World::skin_used_up() const {
   if (x_at_build_.size() != beads_.size()) return true;
+  const bool per_bead = settings_.per_bead_skin.enabled;
+  if (per_bead && bead_skin_.size() != beads_.size()) return true;  // just switched on
   const double wall_move = std::abs(drum_angle() - angle_at_build_) * max_wall_reach_;
-  if (moves_known_) return moves_.exceeds(settings_.finder.skin_m, wall_move);
+  const double skin = walls_skin();  // with per-bead skins, the walls' allowance
+  if (moves_known_) return per_bead ? moves_.exceeds_bead_skins(skin, wall_move) : moves_.exceeds(skin, wall_move);
   LargestMoves moves;
   const std::size_t n = beads_.size();
+  if (per_bead) {
+#pragma omp parallel for reduction(largest_moves : moves) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) moves.add_excess((beads_.x[i] - x_at_build_[i]).norm() - bead_skin_[i]);
+    return moves.exceeds_bead_skins(skin, wall_move);
+  }
 #pragma omp parallel for reduction(largest_moves : moves) schedule(static)
   for (std::size_t i = 0; i < n; ++i) moves.add((beads_.x[i] - x_at_build_[i]).squaredNorm());
-  return moves.exceeds(settings_.finder.skin_m, wall_move);
+  return moves.exceeds(skin, wall_move);
 }
 
 void World::detect() {
@@ -256,7 +287,9 @@ void World::detect() {
   if (rebuild) {
     const int every = settings_.reorder_every_rebuilds;
     if (every > 0 && rebuilds_ > 0 && rebuilds_ % every == 0) reorder_beads(cell_order());
-    finder_->rebuild(beads_.x, beads_.radius, scratch_pairs_, scratch_walls_);
+    const bool per_bead = settings_.per_bead_skin.enabled;
+    if (per_bead) assign_bead_skins(settings_.per_bead_skin, beads_.v, bead_skin_);
+    finder_->rebuild(beads_.x, beads_.radius, scratch_pairs_, scratch_walls_, per_bead ? &bead_skin_ : nullptr);
     adopt_found_lists();
     x_at_build_ = beads_.x;
     angle_at_build_ = drum_angle();

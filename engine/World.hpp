@@ -120,6 +120,9 @@ class World {
   // The Verlet skin may change between steps (a driver tuning it for a bed, bench_engine's
   // --skins-mm); m, > 0. The lists are rebuilt at the next step; the contacts do not change.
   void set_skin(double skin_m);
+  // Per-bead skins on or off (engine/BeadSkins.hpp), between steps like set_skin; the lists
+  // are rebuilt at the next step; the contacts do not change. Throws on a setting out of range.
+  void set_per_bead_skin(const PerBeadSkinSettings& skins);
   // Zeroes the history (tangential and rolling springs) of every bead-wall contact; the
   // contacts stay, and build their springs anew from the next step.
   void forget_wall_histories();
@@ -194,6 +197,8 @@ class World {
   std::vector<std::pair<int, int>> scratch_pairs_;  // rebuild buffers, reused
   WallCandidates scratch_walls_;
   std::vector<Eigen::Vector3d> x_at_build_;
+  double walls_skin() const;  // the gap kept to walls, m: the skin, or the per-bead mode's allowance
+  std::vector<double> bead_skin_;  // per-bead skins: each bead's at the last build, m
   double angle_at_build_ = 0;
   LargestMoves moves_;            // the two largest moves since the last build ...
   bool moves_known_ = false;   // ... as found by the last integrate_positions()

@@ -1,6 +1,7 @@
 #pragma once
 // Settings of a simulated world, with units. Scenes fill them; the World validates them once.
 #include "contact/ContactModel.hpp"
+#include "engine/BeadSkins.hpp"
 #include "engine/BulletContactFinder.hpp"
 
 #include <Eigen/Core>
@@ -19,6 +20,8 @@ struct WorldSettings {
   Eigen::Vector3d gravity_m_s2{0.0, -9.81, 0.0};            // m/s^2
   ContactModel model;                                       // the slots of the contact law
   ContactFinderSettings finder;                             // skin, merge angle
+  PerBeadSkinSettings per_bead_skin;  // enabled: each bead's own skin, and finder.skin_m is
+                                      // the walls' allowance (engine/BeadSkins.hpp)
   Containment containment;
   double max_overlap_ratio = 0.05;  // 1: an overlap above this fraction of the smaller
                                     // bead's diameter stops the run

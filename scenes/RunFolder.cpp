@@ -129,7 +129,13 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
     log.line(s.str());
     std::ostringstream t;
     t << "time step " << sim.time_step().time_step_s << " s (Rayleigh " << sim.time_step().rayleigh_s << " s, Hertz contact time "
-      << sim.time_step().hertz_time_s << " s), skin " << scene.skin_m * 1e3 << " mm, threads " << omp_get_max_threads();
+      << sim.time_step().hertz_time_s << " s), ";
+    if (const PerBeadSkinSettings& p = scene.per_bead_skin; p.enabled)
+      t << "per-bead skins " << p.min_m * 1e3 << " to " << p.max_m * 1e3 << " mm (lookahead " << p.lookahead_s * 1e3
+        << " ms, walls " << p.wall_m * 1e3 << " mm)";
+    else
+      t << "skin " << scene.skin_m * 1e3 << " mm";
+    t << ", threads " << omp_get_max_threads();
     log.line(t.str());
     for (const auto& warn : sim.warnings()) log.line("warning: " + warn);
   }

@@ -201,7 +201,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
   if (!root.IsMap()) throw InputError(file, 1, "", "a scene file is a YAML map of sections (name, drum, classes, ...)");
   Section top(root, file, "");
   top.allow_only({"name", "include", "materials", "pairs", "contact", "drum", "classes", "index_class", "fill",
-                  "settling", "rotation", "time_step", "duration", "output", "skin_mm", "max_overlap_percent", "reorder_every_rebuilds", "seed",
+                  "settling", "rotation", "time_step", "duration", "output", "skin_mm", "skin_per_bead", "max_overlap_percent", "reorder_every_rebuilds", "seed",
                   "threads"});
   scene.name = top.has("name") ? top.text("name") : fs::path(file).stem().string();
   std::string resolved = text;
@@ -501,6 +501,19 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
     scene.output.checkpoint_wall_interval_s = o.number_or("checkpoint_wall_interval_s", 600, 0, 1e7, true, false, "s");
   }
   scene.skin_m = 1e-3 * top.number_or("skin_mm", 0.3, 0, 100, true, false, "mm");
+  if (top.has("skin_per_bead")) {
+    // Each bead's skin from its speed at every list build (engine/BeadSkins.hpp); skin_mm is
+    // then not used.
+    const Section k = top.sub("skin_per_bead");
+    k.allow_only({"min_mm", "max_mm", "lookahead_ms", "wall_mm"});
+    PerBeadSkinSettings& p = scene.per_bead_skin;
+    p.enabled = true;
+    p.min_m = 1e-3 * k.number("min_mm", 0, 100, true, false, "mm");
+    p.max_m = 1e-3 * k.number("max_mm", 0, 100, true, false, "mm");
+    if (p.max_m < p.min_m) k.fail("max_mm", "must be at least min_mm");
+    p.lookahead_s = 1e-3 * k.number_or("lookahead_ms", 3, 0, 1e4, false, false, "ms");
+    p.wall_m = 1e-3 * k.number_or("wall_mm", 0.225, 0, 100, true, false, "mm");
+  }
   scene.max_overlap_ratio = 1e-2 * top.number_or("max_overlap_percent", 5, 0, 50, true, false, "%");
   if (top.has("reorder_every_rebuilds"))
     scene.reorder_every_rebuilds = static_cast<int>(top.integer("reorder_every_rebuilds", 0, 1000000));

@@ -4,6 +4,7 @@
 #include "contact/ContactModel.hpp"
 #include "contact/Material.hpp"
 #include "contact/PairTable.hpp"
+#include "engine/BeadSkins.hpp"
 #include "scenes/DrumMeshGenerator.hpp"
 
 #include <array>
@@ -120,7 +121,8 @@ struct Scene {
   TimeStepSettings time_step;
   DurationSettings duration;
   OutputSettings output;
-  double skin_m = 3e-4;              // m, Verlet skin
+  double skin_m = 3e-4;              // m, Verlet skin (not used with per-bead skins)
+  PerBeadSkinSettings per_bead_skin;  // skin_per_bead: each bead's skin from its speed
   // 1: the run stops (StepProblem::ExcessiveOverlap) once an overlap exceeds this fraction of
   // the smaller diameter. A pour of soft beads can reach 5 % by impact alone (the paper bed
   // at 0.9 m/s, docs/reliability.md), so a scene may raise it; above about 10 % Hertz's law no

@@ -109,6 +109,7 @@ Simulation::Simulation(const Scene& scene, int threads) : scene_(scene) {
   ws.time_step_s = dt_.time_step_s;
   ws.model = scene_.model;
   ws.finder.skin_m = scene_.skin_m;
+  ws.per_bead_skin = scene_.per_bead_skin;
   ws.max_overlap_ratio = scene_.max_overlap_ratio;
   ws.reorder_every_rebuilds = scene_.reorder_every_rebuilds;
   ws.containment = {0.5 * scene_.drum.inner_diameter_m, 0.5 * scene_.drum.depth_m};

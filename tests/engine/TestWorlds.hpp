@@ -85,6 +85,14 @@ inline BeadSpec bead(std::int64_t id, double radius, Eigen::Vector3d x, Eigen::V
   return b;
 }
 
+// Whether any listed bead pair is touching.
+inline bool any_pair_touching(const World& w) {
+  const auto& pl = w.bead_pairs();
+  bool touching = false;
+  for (std::size_t k = 0; k < pl.size(); ++k) touching |= pl.touching[k] != 0;
+  return touching;
+}
+
 // A small rotating drum (r = 20 mm, 10 mm deep, 30 rpm) with a few hundred beads of about
 // 1 mm radius thrown in from a jittered lattice: a dense, colliding bed within 1000 steps.
 // soft_every > 0: every soft_every-th bead is of the softer CA (material 2).

@@ -73,10 +73,7 @@ TEST(RebuildRule, TwoBeadsClosingAGapOfOneAndAHalfSkinsTouchAtTheFirstOverlappin
       ASSERT_FALSE(w.step());
       const BeadState& b = w.beads();
       const bool overlap = (b.x[0] - b.x[1]).norm() < b.radius[0] + b.radius[1];
-      const auto& pl = w.bead_pairs();
-      bool touching = false;
-      for (std::size_t k = 0; k < pl.size(); ++k) touching |= pl.touching[k] != 0;
-      ASSERT_EQ(touching, overlap) << "offset " << offset << ", step " << s;
+      ASSERT_EQ(any_pair_touching(w), overlap) << "offset " << offset << ", step " << s;
       touched_steps += overlap;
     }
     EXPECT_GT(touched_steps, 0) << "the beads never met (offset " << offset << ")";

@@ -110,6 +110,36 @@ TEST(SceneReader, OverlapLimitReadsAsAFractionAndIsRangeChecked) {
   }
 }
 
+TEST(SceneReader, PerBeadSkinsReadInMillimetresAndMillisecondsAndAreRangeChecked) {
+  EXPECT_FALSE(parse_scene(scene_text(), "ok.yaml", kScenes).per_bead_skin.enabled);
+  const Scene s = parse_scene(
+      scene_text("name: t\n", "name: t\nskin_per_bead: {min_mm: 0.12, max_mm: 0.6, lookahead_ms: 2.5, wall_mm: 0.2}\n"),
+      "ok.yaml", kScenes);
+  ASSERT_TRUE(s.per_bead_skin.enabled);
+  EXPECT_DOUBLE_EQ(s.per_bead_skin.min_m, 1.2e-4);
+  EXPECT_DOUBLE_EQ(s.per_bead_skin.max_m, 6e-4);
+  EXPECT_DOUBLE_EQ(s.per_bead_skin.lookahead_s, 2.5e-3);
+  EXPECT_DOUBLE_EQ(s.per_bead_skin.wall_m, 2e-4);
+  const Scene defaults =
+      parse_scene(scene_text("name: t\n", "name: t\nskin_per_bead: {min_mm: 0.1, max_mm: 0.5}\n"), "ok.yaml", kScenes);
+  EXPECT_DOUBLE_EQ(defaults.per_bead_skin.lookahead_s, 3e-3);
+  EXPECT_DOUBLE_EQ(defaults.per_bead_skin.wall_m, 2.25e-4);
+  const struct {
+    const char* body;
+    const char* key;
+  } bad[] = {{"{min_mm: 0, max_mm: 0.5}", "min_mm"},
+             {"{min_mm: 0.2, max_mm: 0.1}", "max_mm"},
+             {"{max_mm: 0.5}", "min_mm"},
+             {"{min_mm: 0.1, max_mm: 0.5, lookahead_ms: -1}", "lookahead_ms"},
+             {"{min_mm: 0.1, max_mm: 0.5, wall_mm: 0}", "wall_mm"},
+             {"{min_mm: 0.1, max_mm: 0.5, speed: 3}", "speed"}};
+  for (const auto& b : bad) {
+    const InputError e = parse_error(scene_text("name: t\n", std::string("name: t\nskin_per_bead: ") + b.body + "\n"));
+    EXPECT_NE(e.key().find(b.key), std::string::npos) << b.body << ": " << e.what();
+    EXPECT_EQ(e.line(), 2) << b.body;
+  }
+}
+
 TEST(SceneReader, MeshFilesFromAssetsResolveRelativeToScene) {
   const std::string t = scene_text("  generate: {diameter_mm: 100, depth_mm: 15}",
                                    "  mesh: {shell: ../assets/drum100/shell.stl, front: ../assets/drum100/front.stl, "
