@@ -78,6 +78,7 @@ struct BenchOptions {
   int warmup_steps = 500;           // rotating steps before the first measurement
   std::vector<double> skins_mm;     // skins compared in every repeat, mm
   std::vector<double> bead_skins;   // per-bead skins compared too: min mm, max mm, lookahead ms
+  std::vector<std::string> bead_skin_frames{"drum"};  // each per-bead setting in these frames
 };
 
 // One skin setting measured in turn: a uniform skin, or per-bead skins.
@@ -117,6 +118,10 @@ int main(int argc, char** argv) {
                  "(same physics)")
       ->delimiter(',')
       ->expected(3, 300);
+  app.add_option("--bead-skin-frames", o.bead_skin_frames,
+                 "the frames each --bead-skins setting is measured in, in turn: drum (the default), lab")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"drum", "lab"}));
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);
@@ -185,8 +190,8 @@ int run(BenchOptions o) {
   const auto label_of = [](const SkinChoice& c) {
     char buf[96];
     if (c.per_bead.enabled)
-      std::snprintf(buf, sizeof buf, "per bead %.3g-%.3g, %.3g ms", 1e3 * c.per_bead.min_m, 1e3 * c.per_bead.max_m,
-                    1e3 * c.per_bead.lookahead_s);
+      std::snprintf(buf, sizeof buf, "per bead %.3g-%.3g, %.3g ms%s", 1e3 * c.per_bead.min_m, 1e3 * c.per_bead.max_m,
+                    1e3 * c.per_bead.lookahead_s, c.per_bead.drum_frame ? "" : ", lab");
     else
       std::snprintf(buf, sizeof buf, "%.3g", 1e3 * c.skin_m);
     return std::string(buf);
@@ -194,15 +199,17 @@ int run(BenchOptions o) {
   const WorldSettings& first_settings = beds[0].sim->world().settings();
   for (double mm : o.skins_mm) skins.push_back({1e-3 * mm, {}, ""});
   if (o.bead_skins.size() % 3 != 0) throw std::invalid_argument("--bead-skins: give MIN_MM,MAX_MM,LOOKAHEAD_MS triples");
-  for (std::size_t k = 0; k < o.bead_skins.size(); k += 3) {
-    SkinChoice c{first_settings.finder.skin_m, {}, ""};
-    c.per_bead.enabled = true;
-    c.per_bead.min_m = 1e-3 * o.bead_skins[k];
-    c.per_bead.max_m = 1e-3 * o.bead_skins[k + 1];
-    c.per_bead.lookahead_s = 1e-3 * o.bead_skins[k + 2];
-    validate(c.per_bead);
-    skins.push_back(c);
-  }
+  for (std::size_t k = 0; k < o.bead_skins.size(); k += 3)
+    for (const std::string& frame : o.bead_skin_frames) {
+      SkinChoice c{first_settings.finder.skin_m, {}, ""};
+      c.per_bead.enabled = true;
+      c.per_bead.min_m = 1e-3 * o.bead_skins[k];
+      c.per_bead.max_m = 1e-3 * o.bead_skins[k + 1];
+      c.per_bead.lookahead_s = 1e-3 * o.bead_skins[k + 2];
+      c.per_bead.drum_frame = frame == "drum";
+      validate(c.per_bead);
+      skins.push_back(c);
+    }
   if (skins.empty()) skins.push_back({first_settings.finder.skin_m, first_settings.per_bead_skin, ""});
   for (SkinChoice& c : skins) c.label = label_of(c);
   std::map<Key, std::vector<double>> rate, cpu_rate;

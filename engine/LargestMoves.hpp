@@ -8,6 +8,7 @@
 // for the largest bead move plus the largest move of a wall point. The textbook rule (rebuild
 // once any bead has moved half the skin) rebuilds earlier whenever one bead outruns the rest,
 // which a long bed, with more beads in its fastest tail, does more often.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -43,15 +44,11 @@ struct LargestMoves {
   }
 
  private:
+  // Branch-free (the drift's loop runs it per bead; a value compares unpredictably). A NaN
+  // value changes neither (std::min(NaN, a) and std::max(a, NaN) return their first argument... 
   static void keep_two_largest(double value, double& first, double& second) {
-    if (value > second) {
-      if (value > first) {
-        second = first;
-        first = value;
-      } else {
-        second = value;
-      }
-    }
+    second = std::max(second, std::min(value, first));
+    first = std::max(first, value);
   }
 };
 

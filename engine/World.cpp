@@ -118,6 +118,13 @@ void World::set_per_bead_skin(const PerBeadSkinSettings& skins) {
   rebuild_needed_ = true;
 }
 
+MoveFrame World::move_frame(double t) const {
+  // Per-bead skins measure moves in the drum's frame (or the lab's): the rotation the drum has
+  // turned through since the last build, at time t.
+  if (!settings_.per_bead_skin.drum_frame) return MoveFrame{};
+  return MoveFrame::turned(motion_.angle(t) - angle_at_build_);
+}
+
 double World::walls_skin() const {
   const PerBeadSkinSettings& p = settings_.per_bead_skin;
   return p.enabled ? p.wall_m : settings_.finder.skin_m;
@@ -223,10 +230,11 @@ LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* ce
   const Eigen::Vector3d* at_build = x_at_build_.data();
   if (track && settings_.per_bead_skin.enabled && bead_skin_.size() == n) {
     const double* skin = bead_skin_.data();
+    const MoveFrame frame = move_frame(time_ + dt);  // where the drum will be when they are checked
     for (std::size_t i = first; i < last; ++i) {
       kick(i);
       x[i] += v[i] * dt;
-      moves.add_excess((x[i] - at_build[i]).norm() - skin[i]);
+      moves.add_excess(frame.move(x[i], at_build[i]) - skin[i]);
     }
   } else {
     for (std::size_t i = first; i < last; ++i) {
@@ -265,14 +273,18 @@ bool World::skin_used_up() const {
   if (x_at_build_.size() != beads_.size()) return true;
   const bool per_bead = settings_.per_bead_skin.enabled;
   if (per_bead && bead_skin_.size() != beads_.size()) return true;  // just switched on
-  const double wall_move = std::abs(drum_angle() - angle_at_build_) * max_wall_reach_;
+  // In the drum's frame (per-bead skins) the walls, which all turn with the drum, stay put.
+  const bool drum_frame = per_bead && settings_.per_bead_skin.drum_frame;
+  const double wall_move = drum_frame ? 0.0 : std::abs(drum_angle() - angle_at_build_) * max_wall_reach_;
   const double skin = walls_skin();  // with per-bead skins, the walls' allowance
   if (moves_known_) return per_bead ? moves_.exceeds_bead_skins(skin, wall_move) : moves_.exceeds(skin, wall_move);
   LargestMoves moves;
   const std::size_t n = beads_.size();
   if (per_bead) {
+    const MoveFrame frame = move_frame(time_);
 #pragma omp parallel for reduction(largest_moves : moves) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) moves.add_excess((beads_.x[i] - x_at_build_[i]).norm() - bead_skin_[i]);
+    for (std::size_t i = 0; i < n; ++i)
+      moves.add_excess(frame.move(beads_.x[i], x_at_build_[i]) - bead_skin_[i]);
     return moves.exceeds_bead_skins(skin, wall_move);
   }
 #pragma omp parallel for reduction(largest_moves : moves) schedule(static)
@@ -288,7 +300,9 @@ void World::detect() {
     const int every = settings_.reorder_every_rebuilds;
     if (every > 0 && rebuilds_ > 0 && rebuilds_ % every == 0) reorder_beads(cell_order());
     const bool per_bead = settings_.per_bead_skin.enabled;
-    if (per_bead) assign_bead_skins(settings_.per_bead_skin, beads_.v, bead_skin_);
+    if (per_bead)
+      assign_bead_skins(settings_.per_bead_skin, beads_.x, beads_.v,
+                        settings_.per_bead_skin.drum_frame ? drum_omega() : 0.0, bead_skin_);
     finder_->rebuild(beads_.x, beads_.radius, scratch_pairs_, scratch_walls_, per_bead ? &bead_skin_ : nullptr);
     adopt_found_lists();
     x_at_build_ = beads_.x;

@@ -197,6 +197,7 @@ class World {
   std::vector<std::pair<int, int>> scratch_pairs_;  // rebuild buffers, reused
   WallCandidates scratch_walls_;
   std::vector<Eigen::Vector3d> x_at_build_;
+  MoveFrame move_frame(double t) const;  // per-bead skins: the frame the moves are measured in at t
   double walls_skin() const;  // the gap kept to walls, m: the skin, or the per-bead mode's allowance
   std::vector<double> bead_skin_;  // per-bead skins: each bead's at the last build, m
   double angle_at_build_ = 0;

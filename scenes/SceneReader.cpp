@@ -505,7 +505,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
     // Each bead's skin from its speed at every list build (engine/BeadSkins.hpp); skin_mm is
     // then not used.
     const Section k = top.sub("skin_per_bead");
-    k.allow_only({"min_mm", "max_mm", "lookahead_ms", "wall_mm"});
+    k.allow_only({"min_mm", "max_mm", "lookahead_ms", "wall_mm", "frame"});
     PerBeadSkinSettings& p = scene.per_bead_skin;
     p.enabled = true;
     p.min_m = 1e-3 * k.number("min_mm", 0, 100, true, false, "mm");
@@ -513,6 +513,7 @@ Scene parse_scene_text(const std::string& text, const std::string& file, const s
     if (p.max_m < p.min_m) k.fail("max_mm", "must be at least min_mm");
     p.lookahead_s = 1e-3 * k.number_or("lookahead_ms", 3, 0, 1e4, false, false, "ms");
     p.wall_m = 1e-3 * k.number_or("wall_mm", 0.225, 0, 100, true, false, "mm");
+    p.drum_frame = k.choice("frame", {"drum", "lab"}, "drum") == "drum";
   }
   scene.max_overlap_ratio = 1e-2 * top.number_or("max_overlap_percent", 5, 0, 50, true, false, "%");
   if (top.has("reorder_every_rebuilds"))

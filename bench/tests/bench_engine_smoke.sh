@@ -19,12 +19,14 @@ grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| 0\.3 \| [0-9.]+ \| 1\.000 \| 1\.000 
   fail "the first bed's own ratios are not 1 in both rounds"
 grep -Eq '\| 0\.5 \| [0-9.]+ \|$' <<<"$out" || fail "no row for the 0.5 mm skin with its steps per build"
 
-# Per-bead skins beside a uniform one: one row each, labelled.
+# Per-bead skins beside a uniform one, in the drum's frame and the lab's: one row each, labelled.
 out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --warmup-steps 5 \
-  --skins-mm 0.3 --bead-skins 0.05,0.5,2 2>&1) || fail "a uniform skin and per-bead skins: exit $?: $out"
+  --skins-mm 0.3 --bead-skins 0.05,0.5,2 --bead-skin-frames drum,lab 2>&1) || fail "a uniform skin and per-bead skins: exit $?: $out"
 echo "$out"
 grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| per bead 0\.05-0\.5, 2 ms \| [0-9.]+ \|$' <<<"$out" ||
-  fail "no row for the per-bead skins"
+  fail "no row for the per-bead skins in the drum's frame"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| per bead 0\.05-0\.5, 2 ms, lab \| [0-9.]+ \|$' <<<"$out" ||
+  fail "no row for the per-bead skins in the lab frame"
 grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| 0\.3 \| [0-9.]+ \|$' <<<"$out" || fail "no row for the uniform skin"
 odd=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --bead-skins 0.05,0.5,2,0.1 2>&1)
 [ $? -ne 0 ] || fail "--bead-skins with 4 values should fail: $odd"

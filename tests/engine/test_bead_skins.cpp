@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <limits>
 
 using namespace tumble;
@@ -114,7 +115,8 @@ TEST(BeadSkins, AFlowingBedRunsTheUniformSkinsTrajectoryBitForBitWithFewerBuilds
   // summed in the same order: the states must be equal to the bit, on the grid and on Bullet's
   // broadphase, while the per-bead lists are built less often. At every step, every
   // overlapping pair is a candidate.
-  for (const BeadPairMethod method : {BeadPairMethod::CellGrid, BeadPairMethod::BulletBroadphase}) {
+  for (const BeadPairMethod method : {BeadPairMethod::CellGrid, BeadPairMethod::BulletBroadphase})
+   for (const bool drum_frame : {true, false}) {
     const auto uniform = [&](WorldSettings& s) {
       s.reorder_every_rebuilds = 0;
       s.finder.bead_pairs = method;
@@ -122,6 +124,7 @@ TEST(BeadSkins, AFlowingBedRunsTheUniformSkinsTrajectoryBitForBitWithFewerBuilds
     const auto per_bead = [&](WorldSettings& s) {
       uniform(s);
       s.per_bead_skin = skins(4e-5, 6e-4, 4e-3, 1e-4);
+      s.per_bead_skin.drum_frame = drum_frame;
     };
     World a = drum_bed_world(5, uniform);
     World b = drum_bed_world(5, per_bead);
@@ -141,6 +144,80 @@ TEST(BeadSkins, AFlowingBedRunsTheUniformSkinsTrajectoryBitForBitWithFewerBuilds
     }
     EXPECT_GT(a.diagnostics().wall_contacts, 0);
     EXPECT_LT(b.diagnostics().rebuilds, a.diagnostics().rebuilds) << "per-bead skins should build less often here";
+  }
+}
+
+TEST(BeadSkins, InTheDrumsFrameBeadsTurningWithTheDrumCountAsAtRest) {
+  // No gravity, 12 beads far apart on a ring of 15 mm, each moving at the drum's own speed
+  // there (60 rpm: 0.094 m/s). In the lab they travel a skin every few milliseconds; in the
+  // drum's frame they drift off the circle only as w^2 r t^2 / 2, so the lists last far longer.
+  std::int64_t builds[2];
+  for (const bool drum_frame : {true, false}) {
+    World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, Eigen::Vector3d::Zero(), BeadPairMethod::CellGrid,
+                         [&](WorldSettings& s) {
+                           s.per_bead_skin = skins(5e-5, 1e-3, 2e-3);
+                           s.per_bead_skin.drum_frame = drum_frame;
+                         });
+    DrumMotion m;
+    m.speed_rpm = 60;
+    w.set_drum_motion(m);
+    const double omega = m.target_omega(), r = 0.015;
+    for (int k = 0; k < 12; ++k) {
+      const double a = 2 * M_PI * k / 12;
+      const Eigen::Vector3d x(r * std::cos(a), r * std::sin(a), 0);
+      w.add_bead(bead(k, 1e-3, x, Eigen::Vector3d(0, 0, omega).cross(x)));
+    }
+    ASSERT_FALSE(w.step());
+    const std::int64_t first = w.diagnostics().rebuilds;
+    for (int s = 0; s < 2000; ++s) ASSERT_FALSE(w.step());
+    builds[drum_frame] = w.diagnostics().rebuilds - first;
+  }
+  EXPECT_GE(builds[false], 10);  // 0.04 s at 0.094 m/s: 3.8 mm of travel, skins of 0.24 mm
+  EXPECT_LE(builds[true], builds[false] / 3);
+}
+
+namespace {
+// A box baffle of half-size a centred at (c, 0, 0) in the drum's frame.
+TriangleMesh baffle_mesh(double c, double a) {
+  TriangleMesh m = box_mesh(a);
+  m.name = "baffle";
+  for (auto& v : m.vertices) v.x() += c;
+  return m;
+}
+}  // namespace
+
+TEST(BeadSkins, ABaffleSweepingOntoABeadAtRestTouchesItAtTheFirstOverlappingStep) {
+  // The walls do not move in the drum's frame, so there the rule has no wall move to add:
+  // instead the beads move. A bead at rest in the lab (no gravity), just ahead of a 4 mm box
+  // baffle turning at 60 rpm (0.094 m/s at 15 mm): the contact must be listed at the first step
+  // where the bead overlaps the box, for several starting angles.
+  const double c = 0.015, a = 2e-3, r = 1e-3;
+  for (double start = 0.22; start < 0.40; start += 0.0173) {
+    World w = make_world(2e-5, {0.3, 0.5, 0.01}, {0.3, 0.5, 0.01}, {}, Eigen::Vector3d::Zero(), BeadPairMethod::CellGrid,
+                         [](WorldSettings& s) { s.per_bead_skin = skins(2e-5, 1e-3, 1e-3, 3e-5); });
+    w.add_wall({"baffle", 1, false, WallShape::ConvexHull}, baffle_mesh(c, a));
+    DrumMotion m;
+    m.speed_rpm = 60;
+    w.set_drum_motion(m);
+    const Eigen::Vector3d p(c * std::cos(start), c * std::sin(start), 0);
+    w.add_bead(bead(0, r, p));
+    int touched_steps = 0;
+    for (int s = 0; s < 2000 && touched_steps < 3; ++s) {
+      ASSERT_FALSE(w.step());
+      // The bead's centre in the baffle's frame, and its distance from the box.
+      const double angle = w.drum_angle();
+      const Eigen::Vector3d x = w.beads().x[0];
+      const Eigen::Vector3d q(std::cos(angle) * x.x() + std::sin(angle) * x.y(),
+                              -std::sin(angle) * x.x() + std::cos(angle) * x.y(), x.z());
+      const Eigen::Vector3d outside(std::max(std::abs(q.x() - c) - a, 0.0), std::max(std::abs(q.y()) - a, 0.0),
+                                    std::max(std::abs(q.z()) - a, 0.0));
+      const double distance = outside.norm();
+      if (std::abs(distance - r) < 1e-9) continue;  // too close to call
+      const bool overlap = distance < r;
+      ASSERT_EQ(w.diagnostics().wall_contacts > 0, overlap) << "start " << start << ", step " << s;
+      touched_steps += overlap;
+    }
+    EXPECT_GT(touched_steps, 0) << "the baffle never reached the bead (start " << start << ")";
   }
 }
 

@@ -124,6 +124,10 @@ TEST(SceneReader, PerBeadSkinsReadInMillimetresAndMillisecondsAndAreRangeChecked
       parse_scene(scene_text("name: t\n", "name: t\nskin_per_bead: {min_mm: 0.1, max_mm: 0.5}\n"), "ok.yaml", kScenes);
   EXPECT_DOUBLE_EQ(defaults.per_bead_skin.lookahead_s, 3e-3);
   EXPECT_DOUBLE_EQ(defaults.per_bead_skin.wall_m, 2.25e-4);
+  EXPECT_TRUE(defaults.per_bead_skin.drum_frame);
+  EXPECT_FALSE(parse_scene(scene_text("name: t\n", "name: t\nskin_per_bead: {min_mm: 0.1, max_mm: 0.5, frame: lab}\n"),
+                           "ok.yaml", kScenes)
+                   .per_bead_skin.drum_frame);
   const struct {
     const char* body;
     const char* key;
@@ -132,7 +136,8 @@ TEST(SceneReader, PerBeadSkinsReadInMillimetresAndMillisecondsAndAreRangeChecked
              {"{max_mm: 0.5}", "min_mm"},
              {"{min_mm: 0.1, max_mm: 0.5, lookahead_ms: -1}", "lookahead_ms"},
              {"{min_mm: 0.1, max_mm: 0.5, wall_mm: 0}", "wall_mm"},
-             {"{min_mm: 0.1, max_mm: 0.5, speed: 3}", "speed"}};
+             {"{min_mm: 0.1, max_mm: 0.5, speed: 3}", "speed"},
+             {"{min_mm: 0.1, max_mm: 0.5, frame: drums}", "frame"}};
   for (const auto& b : bad) {
     const InputError e = parse_error(scene_text("name: t\n", std::string("name: t\nskin_per_bead: ") + b.body + "\n"));
     EXPECT_NE(e.key().find(b.key), std::string::npos) << b.body << ": " << e.what();
