@@ -180,6 +180,20 @@ int run(BenchOptions o) {
   const std::vector<std::string>& scene_files = o.scene_files;
   const int steps = o.steps, repeats = o.repeats;
   const std::vector<int>& threads = o.threads;
+  // The per-bead settings are checked before any bed is set up (a bad one fails at once).
+  if (o.bead_skins.size() % 3 != 0) throw std::invalid_argument("--bead-skins: give MIN_MM,MAX_MM,LOOKAHEAD_MS triples");
+  std::vector<PerBeadSkinSettings> per_bead;
+  for (std::size_t k = 0; k < o.bead_skins.size(); k += 3)
+    for (const std::string& frame : o.bead_skin_frames) {
+      PerBeadSkinSettings p;
+      p.enabled = true;
+      p.min_m = 1e-3 * o.bead_skins[k];
+      p.max_m = 1e-3 * o.bead_skins[k + 1];
+      p.lookahead_s = 1e-3 * o.bead_skins[k + 2];
+      p.drum_frame = frame == "drum";
+      validate(p);
+      per_bead.push_back(p);
+    }
   std::vector<Bed> beds(scene_files.size());
   for (std::size_t b = 0; b < beds.size(); ++b)
     if (const int failed = set_up(o, scene_files[b], beds[b])) return failed;
@@ -198,18 +212,7 @@ int run(BenchOptions o) {
   };
   const WorldSettings& first_settings = beds[0].sim->world().settings();
   for (double mm : o.skins_mm) skins.push_back({1e-3 * mm, {}, ""});
-  if (o.bead_skins.size() % 3 != 0) throw std::invalid_argument("--bead-skins: give MIN_MM,MAX_MM,LOOKAHEAD_MS triples");
-  for (std::size_t k = 0; k < o.bead_skins.size(); k += 3)
-    for (const std::string& frame : o.bead_skin_frames) {
-      SkinChoice c{first_settings.finder.skin_m, {}, ""};
-      c.per_bead.enabled = true;
-      c.per_bead.min_m = 1e-3 * o.bead_skins[k];
-      c.per_bead.max_m = 1e-3 * o.bead_skins[k + 1];
-      c.per_bead.lookahead_s = 1e-3 * o.bead_skins[k + 2];
-      c.per_bead.drum_frame = frame == "drum";
-      validate(c.per_bead);
-      skins.push_back(c);
-    }
+  for (const PerBeadSkinSettings& p : per_bead) skins.push_back({first_settings.finder.skin_m, p, ""});
   if (skins.empty()) skins.push_back({first_settings.finder.skin_m, first_settings.per_bead_skin, ""});
   for (SkinChoice& c : skins) c.label = label_of(c);
   std::map<Key, std::vector<double>> rate, cpu_rate;

@@ -44,8 +44,8 @@ struct LargestMoves {
   }
 
  private:
-  // Branch-free (the drift's loop runs it per bead; a value compares unpredictably). A NaN
-  // value changes neither (std::min(NaN, a) and std::max(a, NaN) return their first argument... 
+  // Branch-free. A NaN value changes neither: std::min(NaN, first) is NaN, and std::max(x, NaN)
+  // returns x.
   static void keep_two_largest(double value, double& first, double& second) {
     second = std::max(second, std::min(value, first));
     first = std::max(first, value);
