@@ -79,6 +79,7 @@ struct BenchOptions {
   std::vector<double> skins_mm;     // skins compared in every repeat, mm
   std::vector<double> bead_skins;   // per-bead skins compared too: min mm, max mm, lookahead ms
   std::vector<std::string> bead_skin_frames{"drum"};  // each per-bead setting in these frames
+  std::vector<std::string> prefetch;  // the force stage's partner prefetch, on and/or off, in turn
 };
 
 // One skin setting measured in turn: a uniform skin, or per-bead skins.
@@ -86,6 +87,7 @@ struct SkinChoice {
   double skin_m = 0;
   PerBeadSkinSettings per_bead;
   std::string label;
+  bool prefetch = true;  // WorldSettings::prefetch_partners
 };
 
 // Reads, builds, settles and warms up one bed; 0, or 1 when settling or the warm-up failed.
@@ -122,6 +124,11 @@ int main(int argc, char** argv) {
                  "the frames each --bead-skins setting is measured in, in turn: drum (the default), lab")
       ->delimiter(',')
       ->check(CLI::IsMember({"drum", "lab"}));
+  app.add_option("--prefetch", o.prefetch,
+                 "the force stage's partner prefetch, measured in turn with every skin setting: on, off or on,off "
+                 "(speed only; the engine's default is on)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"on", "off"}));
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);
@@ -214,7 +221,16 @@ int run(BenchOptions o) {
   for (double mm : o.skins_mm) skins.push_back({1e-3 * mm, {}, ""});
   for (const PerBeadSkinSettings& p : per_bead) skins.push_back({first_settings.finder.skin_m, p, ""});
   if (skins.empty()) skins.push_back({first_settings.finder.skin_m, first_settings.per_bead_skin, ""});
-  for (SkinChoice& c : skins) c.label = label_of(c);
+  if (!o.prefetch.empty()) {  // every skin setting with each prefetch value, in turn
+    std::vector<SkinChoice> each;
+    for (const SkinChoice& c : skins)
+      for (const std::string& v : o.prefetch) {
+        each.push_back(c);
+        each.back().prefetch = v == "on";
+      }
+    skins = each;
+  }
+  for (SkinChoice& c : skins) c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch");
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
@@ -229,6 +245,7 @@ int run(BenchOptions o) {
             w.set_skin(skins[c].skin_m);
             w.set_per_bead_skin(skins[c].per_bead);
           }
+          w.set_prefetch_partners(skins[c].prefetch);
           omp_set_num_threads(t);
           const std::int64_t builds0 = w.diagnostics().rebuilds;
           const StageTimes before = w.stage_times();

@@ -5,6 +5,7 @@
 
 #include "contact/EffectiveProperties.hpp"
 #include "engine/PairBatch.hpp"
+#include "engine/PartnerPrefetch.hpp"
 
 #include <omp.h>
 
@@ -441,9 +442,13 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   }
   const auto [first_block, last_block] = runs_.blocks(me);
   const double run_start = omp_get_wtime();
+  const bool prefetch = settings_.prefetch_partners;
+  std::size_t fetched = first_block * kForceBlock;  // second beads' lines requested up to here
   for (std::size_t block = first_block; block < last_block; ++block) {
     const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
     const int k0 = first_start[i0], k1 = first_start[i1];
+    // This block's and the next block's partners (the first block requests both).
+    if (prefetch) prefetch_partners(b, packed, pairs_, partners_reach(pairs_, i0, std::min(n, i1 + kForceBlock)), fetched);
     const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
     if (scratch.touching.size() < room) {  // grows a few times, then never
       scratch.touching.resize(room + room / 4);

@@ -123,6 +123,8 @@ class World {
   // Per-bead skins on or off (engine/BeadSkins.hpp), between steps like set_skin; the lists
   // are rebuilt at the next step; the contacts do not change. Throws on a setting out of range.
   void set_per_bead_skin(const PerBeadSkinSettings& skins);
+  // The force stage's partner prefetch on or off (engine/PartnerPrefetch.hpp); speed only.
+  void set_prefetch_partners(bool on) { settings_.prefetch_partners = on; }
   // Zeroes the history (tangential and rolling springs) of every bead-wall contact; the
   // contacts stay, and build their springs anew from the next step.
   void forget_wall_histories();

@@ -28,6 +28,8 @@ struct WorldSettings {
   int threads = 0;                  // OpenMP threads; 0 = OpenMP's default
   int reorder_every_rebuilds = 50;  // beads are sorted by grid cell (memory locality) at every
                                     // this many list builds; 0 = never
+  bool prefetch_partners = true;    // the force stage requests its second beads' cache lines a
+                                    // block ahead (speed only; engine/PartnerPrefetch.hpp)
 };
 
 }  // namespace tumble

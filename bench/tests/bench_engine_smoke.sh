@@ -34,6 +34,15 @@ low=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 -
 [ $? -ne 0 ] || fail "--bead-skins with max below min should fail: $low"
 grep -q "max" <<<"$low" || fail "--bead-skins max below min: the message does not name max: $low"
 
+# The partner prefetch on and off, in turn: a row each, the off one labelled.
+out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --warmup-steps 5 \
+  --prefetch on,off 2>&1) || fail "--prefetch on,off: exit $?: $out"
+echo "$out"
+[ "$(grep -c '^| bench-drum100 | 2734 | 1 |' <<<"$out")" -eq 2 ] || fail "--prefetch on,off: expected 2 rows"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, no prefetch \| [0-9.]+ \|$' <<<"$out" || fail "no row without the prefetch"
+maybe=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --prefetch maybe 2>&1)
+[ $? -ne 0 ] || fail "--prefetch maybe should fail: $maybe"
+
 bad=$("$bench" "$src/bench/no-such-scene.yaml" 2>&1)
 rc=$?
 [ "$rc" -eq 2 ] || fail "a missing scene: exit $rc, expected 2 ($bad)"

@@ -56,3 +56,24 @@ TEST(StepInOneRegion, EqualsTheStagesCalledOneByOne) {
     EXPECT_GT(fused.diagnostics().bead_contacts, 50);
   }
 }
+
+// The force stage's partner prefetch (engine/PartnerPrefetch.hpp) is speed only: with it off,
+// the same bed runs the same bits, on 1 and 2 threads (the threads' runs start their requests
+// at their own first block), and the sanitized build checks its reads of the lists' offsets.
+TEST(StepInOneRegion, ThePartnerPrefetchChangesNoBit) {
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    const auto often = [](WorldSettings& s) { s.reorder_every_rebuilds = 2; };
+    World on = drum_bed_world(5, often), off = drum_bed_world(5, often);
+    ASSERT_TRUE(on.settings().prefetch_partners);  // the default
+    off.set_prefetch_partners(false);
+    for (int s = 0; s < 600; ++s) {
+      ASSERT_FALSE(on.step()) << s;
+      ASSERT_FALSE(off.step()) << s;
+    }
+    EXPECT_TRUE(same_bits(on.beads().x, off.beads().x)) << threads << " threads";
+    EXPECT_TRUE(same_bits(on.beads().v, off.beads().v)) << threads << " threads";
+    EXPECT_TRUE(same_bits(on.beads().w, off.beads().w)) << threads << " threads";
+    EXPECT_GT(on.diagnostics().bead_contacts, 50);
+  }
+}

@@ -1,0 +1,53 @@
+#pragma once
+// Requests the cache lines of the beads that the force stage's next block of pairs will read
+// as second beads, one block ahead.
+//
+// Why: a pair (i, j) has i < j, and in the cell order (engine/CellGridPairFinder.hpp) j lies
+// up to a slab of cells ahead of i. The force stage sweeps i in order, so the hardware's
+// prefetchers follow the first beads and the pair arrays, but a second bead's lines are first
+// read at a random place ahead of the sweep. In a bed whose state fits the caches they are
+// there anyway; in a larger one each such first read waits on memory (about 130 ns on the
+// AMD EPYC VM against 5 to 20 ns in its caches; docs/performance.md, "Beds larger than the
+// caches"). Requesting them one block ahead, in order, turns those waits into a stream.
+//
+// Speed only: a prefetch changes no value.
+#include "engine/BeadState.hpp"
+#include "engine/ContactLists.hpp"
+#include "engine/PackedPosition.hpp"
+
+#include <cstddef>
+#include <utility>
+
+namespace tumble {
+
+// Requests every bead from *fetched up to (not including) `reach` and advances *fetched:
+// its centre record, velocity, spin, constants read by a batch, and the first of its
+// second-side slots (written by the batch).
+inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, const BeadPairList& pairs,
+                              std::size_t reach, std::size_t& fetched) {
+  const int* second_start = pairs.second_start.data();
+  const BeadPairList::SecondSide* second_side = pairs.second_side.data();
+  for (; fetched < reach; ++fetched) {
+    __builtin_prefetch(packed + fetched, 0, 3);
+    __builtin_prefetch(b.v.data() + fetched, 0, 3);
+    __builtin_prefetch(b.w.data() + fetched, 0, 3);
+    __builtin_prefetch(second_side + second_start[fetched], 1, 3);
+    if (fetched % 8 == 0) {  // fields of 8 bytes or less: a request per 8 beads covers them
+      __builtin_prefetch(b.inv_inertia.data() + fetched, 0, 3);
+      __builtin_prefetch(b.material.data() + fetched, 0, 3);
+    }
+  }
+}
+
+// One past the second bead of the last pair of beads [i0, i1) (i1 when they have no pairs).
+// The force stage passes its block and the next one, so that the next block's lines are
+// on their way while this block is evaluated.
+// The pairs are sorted by (i, j), so this is the farthest partner of the block's last bead
+// with pairs; in the cell order the block's other beads reach about as far. A partner past it
+// is only read without a request, as before.
+inline std::size_t partners_reach(const BeadPairList& pairs, std::size_t i0, std::size_t i1) {
+  const int k0 = pairs.first_start[i0], k1 = pairs.first_start[i1];
+  return k1 > k0 ? static_cast<std::size_t>(pairs.pair[k1 - 1].second) + 1 : i1;
+}
+
+}  // namespace tumble
