@@ -40,11 +40,10 @@ inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, 
 }
 
 // One past the second bead of the last pair of beads [i0, i1) (i1 when they have no pairs).
-// The force stage passes its block and the next one, so that the next block's lines are
-// on their way while this block is evaluated.
-// The pairs are sorted by (i, j), so this is the farthest partner of the block's last bead
-// with pairs; in the cell order the block's other beads reach about as far. A partner past it
-// is only read without a request, as before.
+// The pairs are sorted by (i, j), so this is the farthest partner of the last of these beads
+// that has pairs; in the cell order the others reach about as far, and a partner past it is
+// only read without a request, as before. The force stage passes its block and the next one,
+// so that the next block's lines are on their way while this block is evaluated.
 inline std::size_t partners_reach(const BeadPairList& pairs, std::size_t i0, std::size_t i1) {
   const int k0 = pairs.first_start[i0], k1 = pairs.first_start[i1];
   return k1 > k0 ? static_cast<std::size_t>(pairs.pair[k1 - 1].second) + 1 : i1;
