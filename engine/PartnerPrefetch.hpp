@@ -16,11 +16,10 @@
 #include "engine/PackedPosition.hpp"
 
 #include <cstddef>
-#include <utility>
 
 namespace tumble {
 
-// Requests every bead from *fetched up to (not including) `reach` and advances *fetched:
+// Requests every bead from `fetched` up to (not including) `reach` and advances `fetched`:
 // its centre record, velocity, spin, constants read by a batch, and the first of its
 // second-side slots (written by the batch).
 inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, const BeadPairList& pairs,
