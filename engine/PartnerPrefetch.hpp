@@ -16,12 +16,24 @@
 #include "engine/PackedPosition.hpp"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace tumble {
 
+// Requests every cache line of [first, last) (rw: 0 to read, 1 to write).
+template <int rw, class T>
+inline void prefetch_lines(const T* first, const T* last) {
+  constexpr std::uintptr_t kLine = 64;
+  const auto end = reinterpret_cast<std::uintptr_t>(last);
+  for (auto p = reinterpret_cast<std::uintptr_t>(first) & ~(kLine - 1); p < end; p += kLine)
+    __builtin_prefetch(reinterpret_cast<const void*>(p), rw, 3);
+}
+
 // Requests every bead from `fetched` up to (not including) `reach` and advances `fetched`:
-// its centre record, velocity, spin, constants read by a batch, and the first of its
-// second-side slots (written by the batch).
+// its centre record, velocity, spin, constants read by a batch, and every line of its
+// second-side slots (written by the batch: a bead has about 4, 192 bytes; requesting only the
+// first line was 5 % slower on 1 thread and 10 % on 2 in the 113,021-bead bed,
+// docs/performance.md, "Every second-side line").
 inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, const BeadPairList& pairs,
                               std::size_t reach, std::size_t& fetched) {
   const int* second_start = pairs.second_start.data();
@@ -30,7 +42,7 @@ inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, 
     __builtin_prefetch(packed + fetched, 0, 3);
     __builtin_prefetch(b.v.data() + fetched, 0, 3);
     __builtin_prefetch(b.w.data() + fetched, 0, 3);
-    __builtin_prefetch(second_side + second_start[fetched], 1, 3);
+    prefetch_lines<1>(second_side + second_start[fetched], second_side + second_start[fetched + 1]);
     if (fetched % 8 == 0) {  // fields of 8 bytes or less: a request per 8 beads covers them
       __builtin_prefetch(b.inv_inertia.data() + fetched, 0, 3);
       __builtin_prefetch(b.material.data() + fetched, 0, 3);
