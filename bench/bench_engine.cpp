@@ -80,6 +80,7 @@ struct BenchOptions {
   std::vector<double> bead_skins;   // per-bead skins compared too: min mm, max mm, lookahead ms
   std::vector<std::string> bead_skin_frames{"drum"};  // each per-bead setting in these frames
   std::vector<std::string> prefetch;  // the force stage's partner prefetch, on and/or off, in turn
+  std::vector<std::string> second_sides;  // where the force stage sums second sides, in turn: sweep, slots
 };
 
 // One skin setting measured in turn: a uniform skin, or per-bead skins.
@@ -87,7 +88,8 @@ struct SkinChoice {
   double skin_m = 0;
   PerBeadSkinSettings per_bead;
   std::string label;
-  bool prefetch = true;  // WorldSettings::prefetch_partners
+  bool prefetch = true;               // WorldSettings::prefetch_partners
+  bool second_sides_in_sweep = true;  // WorldSettings::second_sides_in_sweep
 };
 
 // Reads, builds, settles and warms up one bed; 0, or 1 when settling or the warm-up failed.
@@ -129,6 +131,12 @@ int main(int argc, char** argv) {
                  "(speed only; the engine's default is on)")
       ->delimiter(',')
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--second-sides", o.second_sides,
+                 "where the force stage sums the pairs' second sides, measured in turn with every other setting: "
+                 "sweep (into the beads as the sweep meets them, the engine's default), slots (every bead's in its "
+                 "slots, summed by the accumulation stage), or sweep,slots (the same bits)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"sweep", "slots"}));
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);
@@ -221,16 +229,21 @@ int run(BenchOptions o) {
   for (double mm : o.skins_mm) skins.push_back({1e-3 * mm, {}, ""});
   for (const PerBeadSkinSettings& p : per_bead) skins.push_back({first_settings.finder.skin_m, p, ""});
   if (skins.empty()) skins.push_back({first_settings.finder.skin_m, first_settings.per_bead_skin, ""});
-  if (!o.prefetch.empty()) {  // every skin setting with each prefetch value, in turn
+  // Every setting so far with each of values, in turn (an empty list leaves them alone).
+  const auto cross = [&skins](const std::vector<std::string>& values, auto&& apply) {
+    if (values.empty()) return;
     std::vector<SkinChoice> each;
     for (const SkinChoice& c : skins)
-      for (const std::string& v : o.prefetch) {
+      for (const std::string& v : values) {
         each.push_back(c);
-        each.back().prefetch = v == "on";
+        apply(each.back(), v);
       }
     skins = each;
-  }
-  for (SkinChoice& c : skins) c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch");
+  };
+  cross(o.prefetch, [](SkinChoice& c, const std::string& v) { c.prefetch = v == "on"; });
+  cross(o.second_sides, [](SkinChoice& c, const std::string& v) { c.second_sides_in_sweep = v == "sweep"; });
+  for (SkinChoice& c : skins)
+    c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch") + (c.second_sides_in_sweep ? "" : ", second sides in slots");
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
@@ -246,6 +259,7 @@ int run(BenchOptions o) {
             w.set_per_bead_skin(skins[c].per_bead);
           }
           w.set_prefetch_partners(skins[c].prefetch);
+          w.set_second_sides_in_sweep(skins[c].second_sides_in_sweep);
           omp_set_num_threads(t);
           const std::int64_t builds0 = w.diagnostics().rebuilds;
           const StageTimes before = w.stage_times();

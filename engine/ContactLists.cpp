@@ -56,6 +56,8 @@ void BeadPairList::assign_touching(const std::vector<Touching>& contacts) {
   second_side.assign(m, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
   second_slot.resize(m);
   for (std::size_t k = 0; k < m; ++k) second_slot[k] = static_cast<int>(k);  // stale until the next rebuild
+  slot_pair = second_slot;
+  first_partner.clear();
 }
 
 void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::size_t beads) {
@@ -98,6 +100,17 @@ void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::siz
   // The second sides' order: the pairs sorted by second bead, stable in pair index.
   counting_sort(
       pair.size(), beads, [&](std::ptrdiff_t k) { return pair[k].second; }, second_start, second_slot, thread_fill_);
+  slot_pair.resize(m);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < m; ++k) slot_pair[second_slot[k]] = static_cast<int>(k);
+  // A bead's slots are in pair order, and the pairs are sorted by first bead: its first slot's
+  // pair has its smallest partner.
+  first_partner.resize(beads);
+  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(beads);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t j = 0; j < nb; ++j)
+    first_partner[j] = second_start[j] < second_start[j + 1] ? pair[slot_pair[second_start[j]]].first
+                                                             : static_cast<int>(j);
 }
 
 void WallCandidateList::collect_touching(std::vector<Touching>& out) const {

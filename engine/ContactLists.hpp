@@ -36,17 +36,23 @@ struct BeadPairList {
   std::vector<std::uint8_t> touching;  // in contact at the last force evaluation
   // Pairs where a bead is the first: contiguous, the list is sorted.
   std::vector<int> first_start;   // size beads + 1
-  // The force stage's results for the second bead of each pair, stored in the order of the
-  // second beads (CSR second_start; within a bead by increasing pair index), so that the
-  // accumulation stage reads them contiguously and sums them in a fixed order; the force
-  // stage writes pair k's at second_slot[k]. A pair not touching holds zeros.
+  // The force stage's results for the second bead of each pair whose second sides are not
+  // summed in the sweep (engine/SecondSideSink.hpp: beads near a cut between two threads'
+  // runs), stored in the order of the second beads (CSR second_start; within a bead by
+  // increasing pair index), so that the accumulation stage reads them contiguously and sums
+  // them in a fixed order; the force stage writes pair k's at second_slot[k]. Only the slots
+  // of pairs touching at the last force evaluation hold this step's results (slot_pair finds
+  // a slot's pair).
   struct SecondSide {
     Eigen::Vector3d force_on_i;   // N (j gets the opposite)
     Eigen::Vector3d torque_on_j;  // N m
   };
   std::vector<int> second_start;  // size beads + 1
   std::vector<SecondSide> second_side;
-  std::vector<int> second_slot;   // per pair
+  std::vector<int> second_slot;    // per pair
+  std::vector<int> slot_pair;      // per slot: its pair (the inverse of second_slot)
+  std::vector<int> first_partner;  // per bead: the smallest first bead of its pairs as second
+                                   // bead (itself if none)
 
   std::size_t size() const { return pair.size(); }
   ContactHistory history(std::size_t k) const {

@@ -2,8 +2,9 @@
 // One batch of touching bead pairs through the contact laws at once (contact/Lanes.hpp): the
 // kLanes pairs' state is gathered from the struct-of-arrays beads and the contact table into
 // lanes, the laws run once on all of them, and each lane's results are scattered back: its
-// history and second-side result into the contact table, its force and torque on the first
-// bead into the caller's arrays (which the caller sums per bead in pair order). A batch of fewer
+// history into the contact table, its second side to the sink (engine/SecondSideSink.hpp: the
+// second bead's force and torque, or its slot), its force and torque on the first bead into
+// the caller's arrays (which the caller sums per bead in pair order). A batch of fewer
 // than kLanes pairs fills its spare lanes with its first pair and drops their results.
 //
 // Why: a contact is a chain of dependent square roots and divisions (distance, Hertz root,
@@ -14,6 +15,7 @@
 #include "engine/BeadState.hpp"
 #include "engine/ContactLists.hpp"
 #include "engine/PackedPosition.hpp"
+#include "engine/SecondSideSink.hpp"
 
 #include <algorithm>
 
@@ -22,11 +24,12 @@ namespace tumble {
 // packed: every bead's centre and radius (the force stage's copy of b.x and b.radius).
 // ks: count (1..kLanes) indices into the pair list, all touching. coefficients(a, b): the
 // material-pair constants. force_on_first, torque_on_first: count entries (N, N m) for the
-// pairs' first beads. Returns the largest overlap over the smaller diameter.
+// pairs' first beads. sink: where the second sides go. Returns the largest overlap over the
+// smaller diameter.
 template <class Rolling, class Cohesion, class Coefficients>
 TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion& cohesion, const LawOptions& options,
                                          double dt, const BeadState& b, const PackedPosition* packed,
-                                         BeadPairList& pairs,
+                                         BeadPairList& pairs, const SecondSideSink& sink,
                                          const Coefficients& coefficients, const int* ks, int count,
                                          Eigen::Vector3d* force_on_first, Eigen::Vector3d* torque_on_first) {
   int k[kLanes], i[kLanes], j[kLanes];
@@ -94,10 +97,14 @@ TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion&
     // the cache (a wide store forwards badly to a narrower load). On an AMD EPYC those loads
     // held 31 % of the force function's perf samples; the step gained 3-4 % (drum200,
     // docs/performance.md, 17 December).
-    const Eigen::Vector3d force_on_i = at(f.force_on_1, l);
-    auto& second = pairs.second_side[pairs.second_slot[kl]];
-    second.force_on_i = force_on_i;
-    second.torque_on_j = at(f.torque_on_2, l);
+    const Eigen::Vector3d force_on_i = at(f.force_on_1, l), torque_on_j = at(f.torque_on_2, l);
+    if (sink.direct(j[l])) {
+      sink.add(j[l], force_on_i, torque_on_j);  // in lane order: pair order
+    } else {
+      auto& second = pairs.second_side[pairs.second_slot[kl]];
+      second.force_on_i = force_on_i;
+      second.torque_on_j = torque_on_j;
+    }
     force_on_first[l] = force_on_i;
     torque_on_first[l] = at(f.torque_on_1, l);
     worst = std::max(worst, static_cast<double>(ratio[l]));

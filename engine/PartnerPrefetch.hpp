@@ -1,6 +1,6 @@
 #pragma once
 // Requests the cache lines of the beads that the force stage's next block of pairs will read
-// as second beads, one block ahead.
+// and write as second beads, one block ahead.
 //
 // Why: a pair (i, j) has i < j, and in the cell order (engine/CellGridPairFinder.hpp) j lies
 // up to a slab of cells ahead of i. The force stage sweeps i in order, so the hardware's
@@ -14,6 +14,7 @@
 #include "engine/BeadState.hpp"
 #include "engine/ContactLists.hpp"
 #include "engine/PackedPosition.hpp"
+#include "engine/SecondSideSink.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -30,19 +31,25 @@ inline void prefetch_lines(const T* first, const T* last) {
 }
 
 // Requests every bead from `fetched` up to (not including) `reach` and advances `fetched`:
-// its centre record, velocity, spin, constants read by a batch, and every line of its
-// second-side slots (written by the batch: a bead has about 4, 192 bytes; requesting only the
+// its centre record, velocity, spin and constants read by a batch, and the lines its second
+// sides are written to: its force and torque when the sweep sums them (sink.direct), else
+// every line of its second-side slots (a bead has about 4, 192 bytes; requesting only the
 // first line was 5 % slower on 1 thread and 10 % on 2 in the 113,021-bead bed,
-// docs/performance.md, "Every second-side line").
+// docs/performance.md, "Beds larger than the caches").
 inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, const BeadPairList& pairs,
-                              std::size_t reach, std::size_t& fetched) {
+                              const SecondSideSink& sink, std::size_t reach, std::size_t& fetched) {
   const int* second_start = pairs.second_start.data();
   const BeadPairList::SecondSide* second_side = pairs.second_side.data();
   for (; fetched < reach; ++fetched) {
     __builtin_prefetch(packed + fetched, 0, 3);
     __builtin_prefetch(b.v.data() + fetched, 0, 3);
     __builtin_prefetch(b.w.data() + fetched, 0, 3);
-    prefetch_lines<1>(second_side + second_start[fetched], second_side + second_start[fetched + 1]);
+    if (sink.direct(static_cast<int>(fetched))) {
+      __builtin_prefetch(sink.force + fetched, 1, 3);
+      __builtin_prefetch(sink.torque + fetched, 1, 3);
+    } else {
+      prefetch_lines<1>(second_side + second_start[fetched], second_side + second_start[fetched + 1]);
+    }
     if (fetched % 8 == 0) {  // fields of 8 bytes or less: a request per 8 beads covers them
       __builtin_prefetch(b.inv_inertia.data() + fetched, 0, 3);
       __builtin_prefetch(b.material.data() + fetched, 0, 3);

@@ -6,6 +6,7 @@
 #include "contact/EffectiveProperties.hpp"
 #include "engine/PairBatch.hpp"
 #include "engine/PartnerPrefetch.hpp"
+#include "engine/SecondSideSink.hpp"
 
 #include <omp.h>
 
@@ -244,8 +245,12 @@ LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* ce
       if (track) moves.add((x[i] - at_build[i]).squaredNorm());  // (a rebuild is due when per-bead skins lack)
     }
   }
-  if (centres)
-    for (std::size_t i = first; i < last; ++i) centres[i] = {x[i].x(), x[i].y(), x[i].z(), b.radius[i]};
+  if (centres)  // the force stage follows: the kick has used the forces, which start again at zero
+    for (std::size_t i = first; i < last; ++i) {
+      centres[i] = {x[i].x(), x[i].y(), x[i].z(), b.radius[i]};
+      b.force[i].setZero();
+      b.torque[i].setZero();
+    }
   return moves;
 }
 
@@ -371,6 +376,7 @@ void World::update_contacts_and_forces() {
 void World::prepare_force_stage(int threads) {
   if (force_scratch_.size() < static_cast<std::size_t>(threads)) force_scratch_.resize(threads);
   packed_.resize(beads_.size());
+  sums_in_slots_.resize(beads_.size());
 }
 
 double World::forces_run(int me, int team, bool centres_copied) {
@@ -406,8 +412,9 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
                               bool centres_copied) {
   // Each bead (thread me's run of blocks of beads) evaluates its own pairs (those where it is
   // the first bead, i < j) and its wall candidates, and sums them at once; the other side of
-  // each pair is summed per bead in accumulate_forces. Every sum runs in a fixed order, so the
-  // result does not depend on the thread count. Called by every thread of the team (it holds
+  // each pair is summed into the second bead as the sweep meets it, or, for a bead near a cut
+  // between two threads' runs, in accumulate_forces (engine/SecondSideSink.hpp). Every sum
+  // runs in a fixed order, so the result does not depend on the thread count. Called by every thread of the team (it holds
   // a barrier); returns the largest overlap over the smaller diameter of thread me's contacts.
   const double dt = settings_.time_step_s;
   auto& b = beads_;
@@ -434,12 +441,23 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
 #pragma omp single
     cut_thread_runs(team);
   }
-  if (!centres_copied) {
+  if (!centres_copied) {  // (else the drift has done this)
     const auto [first, last] = runs_.beads(me, team, n);
-    for (std::size_t i = first; i < last; ++i) packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
+    for (std::size_t i = first; i < last; ++i) {
+      packed[i] = {b.x[i].x(), b.x[i].y(), b.x[i].z(), b.radius[i]};
+      b.force[i].setZero();  // the second sides summed in the sweep start from zero
+      b.torque[i].setZero();
+    }
 #pragma omp barrier
-    // (every bead's record is written before any block reads them)
+    // (every bead's record is written, and its force zeroed, before any block reads them)
   }
+  // This thread's beads, or none: every bead's second sides to its slots.
+  const auto [run_first, run_last] = settings_.second_sides_in_sweep ? runs_.beads(me, team, n)
+                                                                     : std::pair<std::size_t, std::size_t>{0, 0};
+  const SecondSideSink sink{b.force.data(), b.torque.data(), pairs_.first_partner.data(), static_cast<int>(run_first),
+                            static_cast<int>(run_last)};
+  std::uint8_t* in_slots = sums_in_slots_.data();
+  const Eigen::Vector3d gravity = settings_.gravity_m_s2;
   const auto [first_block, last_block] = runs_.blocks(me);
   const double run_start = omp_get_wtime();
   const bool prefetch = settings_.prefetch_partners;
@@ -448,7 +466,8 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
     const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
     const int k0 = first_start[i0], k1 = first_start[i1];
     // This block's and the next block's partners (the first block requests both).
-    if (prefetch) prefetch_partners(b, packed, pairs_, partners_reach(pairs_, i0, std::min(n, i1 + kForceBlock)), fetched);
+    if (prefetch)
+      prefetch_partners(b, packed, pairs_, sink, partners_reach(pairs_, i0, std::min(n, i1 + kForceBlock)), fetched);
     const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
     if (scratch.touching.size() < room) {  // grows a few times, then never
       scratch.touching.resize(room + room / 4);
@@ -466,13 +485,10 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
         was_touching[k] = 0;
         pairs_.tangential_spring[k].setZero();
         if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k].setZero();
-        auto& second = pairs_.second_side[pairs_.second_slot[k]];  // zeros: accumulate_forces sums every entry
-        second.force_on_i.setZero();
-        second.torque_on_j.setZero();
       }
     }
     for (int q = 0; q < count; q += kLanes)
-      worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, options, dt, b, packed, pairs_, coefficients_of,
+      worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, options, dt, b, packed, pairs_, sink, coefficients_of,
                                                   touching + q, std::min(kLanes, count - q),
                                                   scratch.force.data() + q, scratch.torque.data() + q));
     int q = 0;
@@ -484,8 +500,16 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
         t_i += scratch.torque[q];
       }
       worst = std::max(worst, add_wall_contacts(rolling, cohesion, wall_spin, i, f_i, t_i));
-      b.force[i] = f_i;  // completed in accumulate_forces
-      b.torque[i] = t_i;
+      // Its second sides: summed in b.force[i] and b.torque[i] by now, or in its slots.
+      const bool direct = sink.direct(static_cast<int>(i));
+      in_slots[i] = !direct;
+      if (direct) {
+        b.force[i] = (f_i + b.force[i]) + b.mass[i] * gravity;
+        b.torque[i] = t_i + b.torque[i];
+      } else {
+        b.force[i] = f_i;  // completed in accumulate_forces
+        b.torque[i] = t_i;
+      }
     }
   }
   scratch.seconds += omp_get_wtime() - run_start;
@@ -570,20 +594,27 @@ void World::accumulate_forces() {
 }
 
 void World::accumulate_run(int me, int team) {
-  // Gravity and the second side of each touching pair, per bead in pair order.
+  // The beads whose second sides are in their slots (engine/SecondSideSink.hpp): the second
+  // sides of their touching pairs in pair order, from zero (the sum the sweep forms for the
+  // others), then their own force and gravity, as the sweep does.
   auto& b = beads_;
   const Eigen::Vector3d g = settings_.gravity_m_s2;
   const auto [first, last] = runs_.beads(me, team, b.size());
   const int* second_start = pairs_.second_start.data();
+  const int* slot_pair = pairs_.slot_pair.data();
+  const std::uint8_t* touching = pairs_.touching.data();
   const BeadPairList::SecondSide* second_side = pairs_.second_side.data();
+  const std::uint8_t* in_slots = sums_in_slots_.data();
   for (std::size_t j = first; j < last; ++j) {
-    Eigen::Vector3d f = b.force[j], t = b.torque[j];
-    for (int e = second_start[j]; e < second_start[j + 1]; ++e) {
-      f -= second_side[e].force_on_i;  // a pair not touching holds zeros
-      t += second_side[e].torque_on_j;
-    }
-    b.force[j] = f + b.mass[j] * g;
-    b.torque[j] = t;
+    if (!in_slots[j]) continue;
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), t = Eigen::Vector3d::Zero();
+    for (int e = second_start[j]; e < second_start[j + 1]; ++e)
+      if (touching[slot_pair[e]]) {  // a slot of a pair not touching holds an old result
+        f -= second_side[e].force_on_i;
+        t += second_side[e].torque_on_j;
+      }
+    b.force[j] = (b.force[j] + f) + b.mass[j] * g;
+    b.torque[j] = b.torque[j] + t;
   }
 }
 

@@ -6,8 +6,10 @@
 //   move_kinematic_bodies    t += dt; wall transforms from the prescribed drum motion
 //   detect                   rebuild the candidate lists through Bullet when the skin is used up
 //                            (the two largest moves add up to the skin: engine/LargestMoves.hpp)
-//   update_contacts_and_forces  contact geometry, laws, history; per-contact results
-//   accumulate_forces        per bead, in a fixed order (same result for any thread count)
+//   update_contacts_and_forces  contact geometry, laws, history; each bead's total force, its
+//                            pairs' second sides summed in pair order as the sweep meets them
+//   accumulate_forces        the same sum for the beads near a cut between threads' runs, from
+//                            their slots (same result for any thread count; engine/SecondSideSink.hpp)
 //   integrate_velocities     v += F/m dt/2 (and spin)
 //   observe                  NaN, overlap and escape checks; lost beads removed
 // Velocity-dependent laws see the half-step velocities.
@@ -125,6 +127,9 @@ class World {
   void set_per_bead_skin(const PerBeadSkinSettings& skins);
   // The force stage's partner prefetch on or off (engine/PartnerPrefetch.hpp); speed only.
   void set_prefetch_partners(bool on) { settings_.prefetch_partners = on; }
+  // The second sides summed in the sweep, or all in their slots (engine/SecondSideSink.hpp);
+  // the same bits either way.
+  void set_second_sides_in_sweep(bool on) { settings_.second_sides_in_sweep = on; }
   // Zeroes the history (tangential and rolling springs) of every bead-wall contact; the
   // contacts stay, and build their springs anew from the next step.
   void forget_wall_histories();
@@ -229,6 +234,8 @@ class World {
   std::vector<LargestMoves> run_moves_;  // run_stages_of_step(): each thread's two largest moves
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
                                         // (or by the drift, in run_stages_of_step)
+  std::vector<std::uint8_t> sums_in_slots_;  // per bead, set by the force stage: its second sides
+                                            // are in its slots (engine/SecondSideSink.hpp)
 };
 
 }  // namespace tumble

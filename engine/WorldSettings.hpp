@@ -30,6 +30,9 @@ struct WorldSettings {
                                     // this many list builds; 0 = never
   bool prefetch_partners = true;    // the force stage requests its second beads' cache lines a
                                     // block ahead (speed only; engine/PartnerPrefetch.hpp)
+  bool second_sides_in_sweep = true;  // the force stage sums the pairs' second sides into the
+                                      // beads as it meets them; false: every bead's go to its
+                                      // slots (the same bits; engine/SecondSideSink.hpp)
 };
 
 }  // namespace tumble

@@ -43,6 +43,15 @@ grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, no prefetch \| [0-9.]+ \|$' <<<"
 maybe=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --prefetch maybe 2>&1)
 [ $? -ne 0 ] || fail "--prefetch maybe should fail: $maybe"
 
+# The second sides summed in the sweep and in their slots, in turn: a row each, the slots one labelled.
+out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --warmup-steps 5 \
+  --second-sides sweep,slots 2>&1) || fail "--second-sides sweep,slots: exit $?: $out"
+[ "$(grep -c '^| bench-drum100 | 2734 | 1 |' <<<"$out")" -eq 2 ] || fail "--second-sides sweep,slots: expected 2 rows"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, second sides in slots \| [0-9.]+ \|$' <<<"$out" ||
+  fail "no row with the second sides in slots"
+bad=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --second-sides heap 2>&1)
+[ $? -ne 0 ] || fail "--second-sides heap should fail: $bad"
+
 bad=$("$bench" "$src/bench/no-such-scene.yaml" 2>&1)
 rc=$?
 [ "$rc" -eq 2 ] || fail "a missing scene: exit $rc, expected 2 ($bad)"

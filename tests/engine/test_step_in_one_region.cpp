@@ -77,3 +77,26 @@ TEST(StepInOneRegion, ThePartnerPrefetchChangesNoBit) {
     EXPECT_GT(on.diagnostics().bead_contacts, 50);
   }
 }
+
+// Where the second sides are summed (engine/SecondSideSink.hpp) changes no bit: the sweep sums
+// them in pair order as it meets them, the accumulation stage sums the slots in the same
+// order. With every bead's in its slots, and with the sweep's (on 2 threads, the beads near
+// the cut still use their slots), the same bed runs the same bits.
+TEST(StepInOneRegion, TheSecondSidesSummedInTheSweepChangeNoBit) {
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    const auto often = [](WorldSettings& s) { s.reorder_every_rebuilds = 2; };
+    World sweep = drum_bed_world(5, often), slots = drum_bed_world(5, often);
+    ASSERT_TRUE(sweep.settings().second_sides_in_sweep);  // the default
+    slots.set_second_sides_in_sweep(false);
+    for (int s = 0; s < 600; ++s) {
+      ASSERT_FALSE(sweep.step()) << s;
+      ASSERT_FALSE(slots.step()) << s;
+    }
+    EXPECT_TRUE(same_bits(sweep.beads().x, slots.beads().x)) << threads << " threads";
+    EXPECT_TRUE(same_bits(sweep.beads().v, slots.beads().v)) << threads << " threads";
+    EXPECT_TRUE(same_bits(sweep.beads().w, slots.beads().w)) << threads << " threads";
+    EXPECT_TRUE(same_bits(sweep.beads().force, slots.beads().force)) << threads << " threads";
+    EXPECT_GT(sweep.diagnostics().bead_contacts, 50);
+  }
+}

@@ -27,7 +27,7 @@ namespace {
 #if defined(__clang__)
 constexpr std::uint64_t kRecordedPositionHash = 0x0426a2e95842d7aaull;  // clang 14, -O1, ASan + UBSan (beads in cell order with the longest extent slowest, the two-largest-moves rebuild rule)
 #else
-constexpr std::uint64_t kRecordedPositionHash = 0x5893a9af87db4597ull;  // gcc 12, -O3: beads in cell order with the longest extent slowest, the two-largest-moves rebuild rule
+constexpr std::uint64_t kRecordedPositionHash = 0xe3a877d068a0a706ull;  // gcc 12, -O3: second sides summed in the sweep (own force, then the second sides, then gravity)
 #endif
 constexpr int kSteps = 1500;  // settling from the insertion lattice, then rotation
 
