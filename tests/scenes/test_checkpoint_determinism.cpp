@@ -25,7 +25,7 @@ namespace {
 // per compiler; the clang one is from the sanitized build (scripts/check-sanitized.sh, the
 // same test in build-check/tests/test_scenes).
 #if defined(__clang__)
-constexpr std::uint64_t kRecordedPositionHash = 0x0426a2e95842d7aaull;  // clang 14, -O1, ASan + UBSan (beads in cell order with the longest extent slowest, the two-largest-moves rebuild rule)
+constexpr std::uint64_t kRecordedPositionHash = 0x30ea8855160d475aull;  // clang 14, -O1, ASan + UBSan: second sides summed in the sweep (own force, then the second sides, then gravity)
 #else
 constexpr std::uint64_t kRecordedPositionHash = 0xe3a877d068a0a706ull;  // gcc 12, -O3: second sides summed in the sweep (own force, then the second sides, then gravity)
 #endif
