@@ -243,7 +243,8 @@ int run(BenchOptions o) {
   cross(o.prefetch, [](SkinChoice& c, const std::string& v) { c.prefetch = v == "on"; });
   cross(o.second_sides, [](SkinChoice& c, const std::string& v) { c.second_sides_in_sweep = v == "sweep"; });
   for (SkinChoice& c : skins)
-    c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch") + (c.second_sides_in_sweep ? "" : ", second sides in slots");
+    c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch") +
+              (c.second_sides_in_sweep ? "" : ", second sides in slots");
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;

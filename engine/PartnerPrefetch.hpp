@@ -35,7 +35,7 @@ inline void prefetch_lines(const T* first, const T* last) {
 // sides are written to: its force and torque when the sweep sums them (sink.direct), else
 // every line of its second-side slots (a bead has about 4, 192 bytes; requesting only the
 // first line was 5 % slower on 1 thread and 10 % on 2 in the 113,021-bead bed,
-// docs/performance.md, "Beds larger than the caches").
+// docs/performance.md, "Second sides summed in the sweep, and every second-side line requested").
 inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, const BeadPairList& pairs,
                               const SecondSideSink& sink, std::size_t reach, std::size_t& fetched) {
   const int* second_start = pairs.second_start.data();

@@ -414,8 +414,9 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   // the first bead, i < j) and its wall candidates, and sums them at once; the other side of
   // each pair is summed into the second bead as the sweep meets it, or, for a bead near a cut
   // between two threads' runs, in accumulate_forces (engine/SecondSideSink.hpp). Every sum
-  // runs in a fixed order, so the result does not depend on the thread count. Called by every thread of the team (it holds
-  // a barrier); returns the largest overlap over the smaller diameter of thread me's contacts.
+  // runs in a fixed order, so the result does not depend on the thread count. Called by every
+  // thread of the team (it holds a barrier); returns the largest overlap over the smaller
+  // diameter of thread me's contacts.
   const double dt = settings_.time_step_s;
   auto& b = beads_;
   const LawOptions& options = settings_.model.options;
@@ -481,15 +482,15 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
       touching[count] = k;
       count += touch;
       // One compare (was touching, is not): branching on touch itself would mispredict often.
-      if (was_touching[k] > static_cast<std::uint8_t>(touch)) [[unlikely]] {  // the contact broke: its history and forces go
+      if (was_touching[k] > static_cast<std::uint8_t>(touch)) [[unlikely]] {  // the contact broke: its history goes
         was_touching[k] = 0;
         pairs_.tangential_spring[k].setZero();
         if constexpr (keeps_rolling_spring<Rolling>) pairs_.rolling_spring[k].setZero();
       }
     }
     for (int q = 0; q < count; q += kLanes)
-      worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, options, dt, b, packed, pairs_, sink, coefficients_of,
-                                                  touching + q, std::min(kLanes, count - q),
+      worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, options, dt, b, packed, pairs_, sink,
+                                                  coefficients_of, touching + q, std::min(kLanes, count - q),
                                                   scratch.force.data() + q, scratch.torque.data() + q));
     int q = 0;
     for (std::size_t i = i0; i < i1; ++i) {
