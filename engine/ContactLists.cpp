@@ -78,8 +78,7 @@ void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::siz
   for (std::ptrdiff_t b = 0; b < m; ++b) {
     tangential_spring[b].setZero();
     if (keeps_rolling_spring) rolling_spring[b].setZero();
-    touching[b] = 0;
-    second_side[b] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    touching[b] = 0;  // (a slot is read only while its pair touches: no zeroing needed)
   }
   // Each touching contact of the old list finds its own slot among its first bead's new pairs
   // (sorted), so the contacts carry over in parallel; a pair no longer a candidate is dropped.

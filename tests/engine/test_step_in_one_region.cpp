@@ -57,25 +57,33 @@ TEST(StepInOneRegion, EqualsTheStagesCalledOneByOne) {
   }
 }
 
+// Runs two drum beds, one with a speed-only setting changed, side by side for 600 steps on 1
+// and 2 threads, and compares their bits (x, v, w, and the force when with_force).
+template <class Change>
+void expect_same_bits_with(const Change& change, bool with_force) {
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    const auto often = [](WorldSettings& s) { s.reorder_every_rebuilds = 2; };
+    World base = drum_bed_world(5, often), changed = drum_bed_world(5, often);
+    change(changed);
+    for (int s = 0; s < 600; ++s) {
+      ASSERT_FALSE(base.step()) << s;
+      ASSERT_FALSE(changed.step()) << s;
+    }
+    EXPECT_TRUE(same_bits(base.beads().x, changed.beads().x)) << threads << " threads";
+    EXPECT_TRUE(same_bits(base.beads().v, changed.beads().v)) << threads << " threads";
+    EXPECT_TRUE(same_bits(base.beads().w, changed.beads().w)) << threads << " threads";
+    if (with_force) EXPECT_TRUE(same_bits(base.beads().force, changed.beads().force)) << threads << " threads";
+    EXPECT_GT(base.diagnostics().bead_contacts, 50);
+  }
+}
+
 // The force stage's partner prefetch (engine/PartnerPrefetch.hpp) is speed only: with it off,
 // the same bed runs the same bits, on 1 and 2 threads (the threads' runs start their requests
 // at their own first block), and the sanitized build checks its reads of the lists' offsets.
 TEST(StepInOneRegion, ThePartnerPrefetchChangesNoBit) {
-  for (const int threads : {1, 2}) {
-    omp_set_num_threads(threads);
-    const auto often = [](WorldSettings& s) { s.reorder_every_rebuilds = 2; };
-    World on = drum_bed_world(5, often), off = drum_bed_world(5, often);
-    ASSERT_TRUE(on.settings().prefetch_partners);  // the default
-    off.set_prefetch_partners(false);
-    for (int s = 0; s < 600; ++s) {
-      ASSERT_FALSE(on.step()) << s;
-      ASSERT_FALSE(off.step()) << s;
-    }
-    EXPECT_TRUE(same_bits(on.beads().x, off.beads().x)) << threads << " threads";
-    EXPECT_TRUE(same_bits(on.beads().v, off.beads().v)) << threads << " threads";
-    EXPECT_TRUE(same_bits(on.beads().w, off.beads().w)) << threads << " threads";
-    EXPECT_GT(on.diagnostics().bead_contacts, 50);
-  }
+  ASSERT_TRUE(WorldSettings{}.prefetch_partners);  // the default
+  expect_same_bits_with([](World& w) { w.set_prefetch_partners(false); }, false);
 }
 
 // Where the second sides are summed (engine/SecondSideSink.hpp) changes no bit: the sweep sums
@@ -83,20 +91,6 @@ TEST(StepInOneRegion, ThePartnerPrefetchChangesNoBit) {
 // order. With every bead's in its slots, and with the sweep's (on 2 threads, the beads near
 // the cut still use their slots), the same bed runs the same bits.
 TEST(StepInOneRegion, TheSecondSidesSummedInTheSweepChangeNoBit) {
-  for (const int threads : {1, 2}) {
-    omp_set_num_threads(threads);
-    const auto often = [](WorldSettings& s) { s.reorder_every_rebuilds = 2; };
-    World sweep = drum_bed_world(5, often), slots = drum_bed_world(5, often);
-    ASSERT_TRUE(sweep.settings().second_sides_in_sweep);  // the default
-    slots.set_second_sides_in_sweep(false);
-    for (int s = 0; s < 600; ++s) {
-      ASSERT_FALSE(sweep.step()) << s;
-      ASSERT_FALSE(slots.step()) << s;
-    }
-    EXPECT_TRUE(same_bits(sweep.beads().x, slots.beads().x)) << threads << " threads";
-    EXPECT_TRUE(same_bits(sweep.beads().v, slots.beads().v)) << threads << " threads";
-    EXPECT_TRUE(same_bits(sweep.beads().w, slots.beads().w)) << threads << " threads";
-    EXPECT_TRUE(same_bits(sweep.beads().force, slots.beads().force)) << threads << " threads";
-    EXPECT_GT(sweep.diagnostics().bead_contacts, 50);
-  }
+  ASSERT_TRUE(WorldSettings{}.second_sides_in_sweep);  // the default
+  expect_same_bits_with([](World& w) { w.set_second_sides_in_sweep(false); }, true);
 }
