@@ -1,3 +1,5 @@
 # Benchmarks: reported, never asserted. See docs/performance.md.
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE tumble_scenes CLI11::CLI11)
+add_executable(bench_sync bench_sync.cpp)
+target_link_libraries(bench_sync PRIVATE CLI11::CLI11 OpenMP::OpenMP_CXX)

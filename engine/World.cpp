@@ -161,46 +161,55 @@ void World::run_stages_of_step() {
   // drum100's 2-thread step, docs/performance.md). Whether the lists must be built is known
   // only after the drift; a step that builds them leaves the region there and runs detect()
   // and the later stages one by one.
+  //
+  // Each OpenMP barrier costs a system call on the development VM (libgomp's last thread to
+  // arrive wakes the others through a futex, 1.4-1.6 us there, even in a team of one;
+  // bench/bench_sync.cpp), so the step holds as few as it can: the drum's new transform is set
+  // before the region (the drift does not read it), every thread then merges the moves and
+  // answers the move check itself (no single and its barrier), and a team of one runs the
+  // same code outside any region (orphaned barriers return at once).
   const double t0 = omp_get_wtime();
   const int threads = omp_get_max_threads();
   cut_thread_runs(threads);
   prepare_force_stage(threads);
   if (run_moves_.size() < static_cast<std::size_t>(threads)) run_moves_.resize(threads);
+  run_worst_.assign(static_cast<std::size_t>(threads), 0.0);  // (a smaller team leaves the rest at 0)
+  move_kinematic_bodies();
+  const bool moves_tracked = x_at_build_.size() == beads_.size();
   bool rebuild = false;
-  double worst = 0;
   VelocityChecks checks;
-  double t_moved = t0, t_forces = t0, t_accumulated = t0;  // the master thread's clock, s
-#pragma omp parallel reduction(max : worst)
-  {
-    const int me = omp_get_thread_num(), team = omp_get_num_threads();
+  double t_moved = t0, t_forces = t0, t_accumulated = t0;  // thread 0's clock, s (the move check in t_moved)
+  const auto stages = [&](int me, int team) {
     // The drift also writes the force stage's copy of the centres, so that the barrier below
     // serves both (one barrier less per step).
-    run_moves_[me] = integrate_positions_run(me, team, packed_.data());
+    run_moves_[me] = integrate_positions_run(me, team, packed_.data(), time_);
 #pragma omp barrier
-#pragma omp single
-    {
-      LargestMoves moves;
-      for (int t = 0; t < team; ++t) moves.merge(run_moves_[t]);
+    LargestMoves moves;  // every thread merges them, in the same order: the same answer
+    for (int t = 0; t < team; ++t) moves.merge(run_moves_[t]);
+    const bool build = rebuild_needed_ || skin_used_up(moves_tracked ? &moves : nullptr);
+    if (me == 0) {  // (read after the region only)
+      rebuild = build;
       adopt_moves(moves);
+      if (!build) moves_known_ = false;  // as detect() leaves it
       t_moved = omp_get_wtime();
-      move_kinematic_bodies();
-      rebuild = rebuild_needed_ || skin_used_up();  // no region of its own: the moves are known
-      if (!rebuild) moves_known_ = false;  // as detect() leaves it
-    }  // (a barrier: every thread sees the answer)
-    if (!rebuild) {
-      worst = forces_run(me, team, true);
-#pragma omp barrier
-#pragma omp master
-      t_forces = omp_get_wtime();
-      // (every pair's second side is written before any bead sums them)
-      accumulate_run(me, team);
-#pragma omp master
-      t_accumulated = omp_get_wtime();
-      // The same beads as accumulate_run's, so no barrier between them.
-      const VelocityChecks mine = integrate_velocities_run(me, team);
-#pragma omp critical(tumble_velocity_checks)
-      checks.merge(mine);
     }
+    if (build) return;
+    run_worst_[me] = forces_run(me, team, true);
+#pragma omp barrier
+    if (me == 0) t_forces = omp_get_wtime();
+    // (every pair's second side is written before any bead sums them)
+    accumulate_run(me, team);
+    if (me == 0) t_accumulated = omp_get_wtime();
+    // The same beads as accumulate_run's, so no barrier between them.
+    const VelocityChecks mine = integrate_velocities_run(me, team);
+#pragma omp critical(tumble_velocity_checks)
+    checks.merge(mine);
+  };
+  if (threads == 1) {
+    stages(0, 1);
+  } else {
+#pragma omp parallel
+    stages(omp_get_thread_num(), omp_get_num_threads());
   }
   times_.integrate += t_moved - t0;
   if (rebuild) {
@@ -211,14 +220,14 @@ void World::run_stages_of_step() {
     return;
   }
   const double t_end = omp_get_wtime();
-  last_max_overlap_ = worst;
+  last_max_overlap_ = *std::max_element(run_worst_.begin(), run_worst_.end());
   adopt_checks(checks);
-  times_.forces += t_forces - t_moved;  // the move check and the wall transforms included
+  times_.forces += t_forces - t_moved;
   times_.accumulate += t_accumulated - t_forces;
   times_.integrate += t_end - t_accumulated;
 }
 
-LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* centres) {
+LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* centres, double t_end) {
   const double dt = settings_.time_step_s, h = 0.5 * dt;
   const std::size_t n = beads_.size();
   auto& b = beads_;
@@ -232,7 +241,7 @@ LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* ce
   const Eigen::Vector3d* at_build = x_at_build_.data();
   if (track && settings_.per_bead_skin.enabled && bead_skin_.size() == n) {
     const double* skin = bead_skin_.data();
-    const MoveFrame frame = move_frame(time_ + dt);  // where the drum will be when they are checked
+    const MoveFrame frame = move_frame(t_end);  // where the drum is when they are checked
     for (std::size_t i = first; i < last; ++i) {
       kick(i);
       x[i] += v[i] * dt;
@@ -264,7 +273,8 @@ void World::integrate_positions() {
   cut_thread_runs(omp_get_max_threads());
   LargestMoves moves;
 #pragma omp parallel reduction(largest_moves : moves)
-  moves = integrate_positions_run(omp_get_thread_num(), omp_get_num_threads(), nullptr);
+  moves = integrate_positions_run(omp_get_thread_num(), omp_get_num_threads(), nullptr,
+                                  time_ + settings_.time_step_s);
   adopt_moves(moves);
   times_.integrate += omp_get_wtime() - t0;
 }
@@ -275,7 +285,9 @@ void World::move_kinematic_bodies() {
   for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, T);
 }
 
-bool World::skin_used_up() const {
+bool World::skin_used_up() const { return skin_used_up(moves_known_ ? &moves_ : nullptr); }
+
+bool World::skin_used_up(const LargestMoves* known) const {
   if (x_at_build_.size() != beads_.size()) return true;
   const bool per_bead = settings_.per_bead_skin.enabled;
   if (per_bead && bead_skin_.size() != beads_.size()) return true;  // just switched on
@@ -283,7 +295,7 @@ bool World::skin_used_up() const {
   const bool drum_frame = per_bead && settings_.per_bead_skin.drum_frame;
   const double wall_move = drum_frame ? 0.0 : std::abs(drum_angle() - angle_at_build_) * max_wall_reach_;
   const double skin = walls_skin();  // with per-bead skins, the walls' allowance
-  if (moves_known_) return per_bead ? moves_.exceeds_bead_skins(skin, wall_move) : moves_.exceeds(skin, wall_move);
+  if (known) return per_bead ? known->exceeds_bead_skins(skin, wall_move) : known->exceeds(skin, wall_move);
   LargestMoves moves;
   const std::size_t n = beads_.size();
   if (per_bead) {
@@ -433,6 +445,7 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   PackedPosition* packed = packed_.data();
   const std::pair<int, int>* pair = pairs_.pair.data();
   const int* first_start = pairs_.first_start.data();
+  const int* wall_start = walls_.bead_start.data();
   std::uint8_t* was_touching = pairs_.touching.data();
   // Each thread takes its run of blocks (engine/ThreadRuns.hpp; its partners stay mostly its
   // own, in cache). A team smaller than asked for cuts its own runs (a copy of the centres
@@ -500,7 +513,8 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
         f_i += scratch.force[q];
         t_i += scratch.torque[q];
       }
-      worst = std::max(worst, add_wall_contacts(rolling, cohesion, wall_spin, i, f_i, t_i));
+      if (wall_start[i] != wall_start[i + 1])  // (most beads have no wall candidate: no call, no frame)
+        worst = std::max(worst, add_wall_contacts(rolling, cohesion, wall_spin, i, f_i, t_i));
       // Its second sides: summed in b.force[i] and b.torque[i] by now, or in its slots.
       const bool direct = sink.direct(static_cast<int>(i));
       in_slots[i] = !direct;
@@ -528,11 +542,16 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
   const LawOptions& options = settings_.model.options;
   const double now = time_;
   double worst = 0;
+  // The centre and radius from the force stage's copy (the same values; in the cache, as the
+  // pairs have just read it, where b.x and b.radius are not read elsewhere in the sweep).
+  const PackedPosition& own = packed_[i];
+  const Eigen::Vector3d x_i(own.x, own.y, own.z);
+  const double r_i = own.radius;
   for (int k = walls_.bead_start[i]; k < walls_.bead_start[i + 1]; ++k) {
     const int body = walls_.pair[k].second;
     WallHits hits;
     const int tri0 = walls_.triangle_start[k];
-    finder_->wall_contacts(body, b.x[i], b.radius[i], walls_.triangles.data() + tri0,
+    finder_->wall_contacts(body, x_i, r_i, walls_.triangles.data() + tri0,
                            walls_.triangle_start[k + 1] - tri0, hits);
     bool any_hit = false;
     for (int h = 0; h < hits.count; ++h) any_hit |= hits.hit[h].overlap > 0;
@@ -545,7 +564,7 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
     for (const auto& slot : slots)
       if (slot.active) old[n_old++] = slot;
     ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
-    c.radius_star = b.radius[i];
+    c.radius_star = r_i;
     c.mass_star = b.mass[i];
     int used = 0;
     for (int h = 0; h < hits.count && used < WallCandidateList::kSlots; ++h) {
@@ -565,7 +584,7 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
       ContactGeometry g;
       g.normal = hit.normal;  // from the wall (body 2) to the bead (body 1)
       g.overlap = hit.overlap;
-      g.arm1 = b.radius[i] - hit.overlap;
+      g.arm1 = r_i - hit.overlap;
       g.arm2 = 0;
       RelativeMotion m;
       const Eigen::Vector3d wall_velocity = wall_spin.cross(hit.point);
@@ -575,12 +594,16 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
           evaluate_contact_laws<double>(rolling, cohesion, options, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
       f_i += f.force_on_1;
       t_i += f.torque_on_1;
-      if (hit.overlap > worst * 2.0 * b.radius[i]) worst = hit.overlap / (2.0 * b.radius[i]);
+      if (hit.overlap > worst * 2.0 * r_i) worst = hit.overlap / (2.0 * r_i);
     }
     for (int u = used; u < WallCandidateList::kSlots; ++u)
       if (slots[u].active) slots[u] = WallContactSlot{};
+    // A bead touching a peripheral body since the last step has its first contact time (set
+    // then, or before): only a new contact reads it (a read that waited on memory in a bed
+    // larger than the caches, 17 % of this function's samples).
+    const bool was_touching = walls_.touching[k];
     walls_.touching[k] = used > 0;
-    if (used > 0 && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
+    if (used > 0 && !was_touching && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
       b.first_wall_contact_s[i] = now;
   }
   return worst;

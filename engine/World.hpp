@@ -153,6 +153,8 @@ class World {
     return coeff_[static_cast<std::size_t>(mat_a) * materials_.size() + mat_b];
   }
   bool skin_used_up() const;
+  // The same with the moves since the last build known (nullptr: found here, in a region).
+  bool skin_used_up(const LargestMoves* known) const;
   bool outside_drum(const Eigen::Vector3d& x, double radius) const;
   // Takes the finder's candidates (scratch_pairs_, scratch_walls_) as the contact lists,
   // carrying the history over, and fills the per-pair constants.
@@ -164,7 +166,8 @@ class World {
   // runs_); the stage functions above call them in a region of their own, run_stages_of_step()
   // in one region for the whole step.
   // centres: where to write the force stage's copy of the new centres (nullptr: nowhere).
-  LargestMoves integrate_positions_run(int me, int team, PackedPosition* centres);
+  // t_end: the time at the step's end, s (the drum's frame of the move check).
+  LargestMoves integrate_positions_run(int me, int team, PackedPosition* centres, double t_end);
   void adopt_moves(const LargestMoves& moves);  // the team's two largest moves, for detect()
   void prepare_force_stage(int threads);        // per-thread scratch and the centres' copy sized
   // Returns the largest overlap ratio. centres_copied: the team wrote packed_ for the present
@@ -232,6 +235,7 @@ class World {
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
   std::vector<LargestMoves> run_moves_;  // run_stages_of_step(): each thread's two largest moves
+  std::vector<double> run_worst_;        // ... and its largest overlap ratio
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
                                         // (or by the drift, in run_stages_of_step)
   std::vector<std::uint8_t> sums_in_slots_;  // per bead, set by the force stage: its second sides

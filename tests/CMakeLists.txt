@@ -21,3 +21,8 @@ endforeach()
 add_test(NAME BenchEngine.SeveralBedsInTurnWithTwoSkinsAndABadScene
          COMMAND bash ${PROJECT_SOURCE_DIR}/bench/tests/bench_engine_smoke.sh $<TARGET_FILE:bench_engine> ${PROJECT_SOURCE_DIR})
 set_tests_properties(BenchEngine.SeveralBedsInTurnWithTwoSkinsAndABadScene PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)
+
+# bench_sync prints its table of OpenMP costs and refuses a bad team size; never a speed.
+add_test(NAME BenchSync.PrintsItsTableAndRefusesABadTeam
+         COMMAND bash ${PROJECT_SOURCE_DIR}/bench/tests/bench_sync_smoke.sh $<TARGET_FILE:bench_sync>)
+set_tests_properties(BenchSync.PrintsItsTableAndRefusesABadTeam PROPERTIES TIMEOUT 60)
