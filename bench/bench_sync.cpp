@@ -1,9 +1,10 @@
 // What one OpenMP synchronisation costs on this machine: a parallel region opened and closed,
 // a barrier, a single (with its closing barrier) and a critical section, each timed alone, in
-// microseconds (median of the repeats). A step of the engine that builds no lists holds one
-// region, two barriers, one single and one critical (engine/World.cpp, run_stages_of_step),
-// so their sum is a floor under a step's time on more than one thread that no change to the
-// work per bead moves (docs/performance.md, "What a step's synchronisation costs").
+// microseconds (median of the repeats). The last row is the set a step that builds no lists
+// held before commit 7a109a1: one region, two barriers, one single and one critical. Since
+// then the step holds no single, and on one thread no region and no barrier at all
+// (engine/World.cpp, run_stages_of_step; docs/performance.md, "System calls at every barrier,
+// and the wall contacts of a large bed").
 // A benchmark: it reports, never asserts.
 #include <CLI/CLI.hpp>
 #include <omp.h>
@@ -83,7 +84,7 @@ int main(int argc, char** argv) {
   std::printf("| barrier | %.2f |\n", barrier);
   std::printf("| single (with its barrier) | %.2f |\n", single);
   std::printf("| critical (per thread, uncontended order) | %.2f |\n", std::max(0.0, critical));
-  std::printf("| a step that builds no lists: 1 region + 2 barriers + 1 single + 1 critical | %.2f |\n",
+  std::printf("| a step that builds no lists: 1 region + 2 barriers + 1 single + 1 critical (before 7a109a1) | %.2f |\n",
               region + 2 * barrier + single + std::max(0.0, critical));
   return sink < 0;  // (never: keeps the writes)
 }

@@ -175,7 +175,6 @@ void World::run_stages_of_step() {
   if (run_moves_.size() < static_cast<std::size_t>(threads)) run_moves_.resize(threads);
   run_worst_.assign(static_cast<std::size_t>(threads), 0.0);  // (a smaller team leaves the rest at 0)
   move_kinematic_bodies();
-  const bool moves_tracked = x_at_build_.size() == beads_.size();
   bool rebuild = false;
   VelocityChecks checks;
   double t_moved = t0, t_forces = t0, t_accumulated = t0;  // thread 0's clock, s (the move check in t_moved)
@@ -186,7 +185,8 @@ void World::run_stages_of_step() {
 #pragma omp barrier
     LargestMoves moves;  // every thread merges them, in the same order: the same answer
     for (int t = 0; t < team; ++t) moves.merge(run_moves_[t]);
-    const bool build = rebuild_needed_ || skin_used_up(moves_tracked ? &moves : nullptr);
+    // (untracked moves, right after a build was asked for: skin_used_up answers yes at once)
+    const bool build = rebuild_needed_ || skin_used_up(&moves);
     if (me == 0) {  // (read after the region only)
       rebuild = build;
       adopt_moves(moves);

@@ -73,7 +73,9 @@ void expect_same_bits_with(const Change& change, bool with_force) {
     EXPECT_TRUE(same_bits(base.beads().x, changed.beads().x)) << threads << " threads";
     EXPECT_TRUE(same_bits(base.beads().v, changed.beads().v)) << threads << " threads";
     EXPECT_TRUE(same_bits(base.beads().w, changed.beads().w)) << threads << " threads";
-    if (with_force) EXPECT_TRUE(same_bits(base.beads().force, changed.beads().force)) << threads << " threads";
+    if (with_force) {
+      EXPECT_TRUE(same_bits(base.beads().force, changed.beads().force)) << threads << " threads";
+    }
     EXPECT_GT(base.diagnostics().bead_contacts, 50);
   }
 }
