@@ -32,6 +32,34 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
+# The OpenMP runtime. GCC's libgomp makes a futex system call at every barrier and region
+# (its last thread to arrive wakes the others whether any sleeps or not), 1.4 us each on the
+# development VM; LLVM's libomp waits by spinning on memory and makes none
+# (bench/bench_sync.cpp; docs/performance.md, "The OpenMP runtime"). GCC's OpenMP code calls
+# the GOMP_ entry points, which libomp provides, so a GCC build links libomp in place of
+# libgomp: llvm (the default; Debian's libomp-14-dev) or gnu (the compiler's own). Clang's
+# own runtime is libomp already.
+set(TUMBLE_OPENMP_RUNTIME "llvm" CACHE STRING "OpenMP runtime of a GCC build: llvm (libomp) or gnu (libgomp)")
+set_property(CACHE TUMBLE_OPENMP_RUNTIME PROPERTY STRINGS llvm gnu)
+add_library(tumble_openmp INTERFACE)
+if(NOT TUMBLE_OPENMP_RUNTIME MATCHES "^(llvm|gnu)$")
+  message(FATAL_ERROR "TUMBLE_OPENMP_RUNTIME must be llvm or gnu, not '${TUMBLE_OPENMP_RUNTIME}'")
+elseif(TUMBLE_OPENMP_RUNTIME STREQUAL "llvm" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  find_library(TUMBLE_LIBOMP NAMES omp PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH)
+  if(NOT TUMBLE_LIBOMP)
+    message(FATAL_ERROR "TUMBLE_OPENMP_RUNTIME=llvm: libomp is not in /usr/lib/llvm-14/lib; run "
+                        "scripts/install-deps.sh (it installs libomp-14-dev) or configure with -DTUMBLE_OPENMP_RUNTIME=gnu")
+  endif()
+  target_compile_options(tumble_openmp INTERFACE ${OpenMP_CXX_FLAGS})  # -fopenmp to compile only:
+  target_link_libraries(tumble_openmp INTERFACE ${TUMBLE_LIBOMP})     # linking it would add libgomp
+  target_compile_definitions(tumble_openmp INTERFACE TUMBLE_OPENMP_LLVM)
+else()
+  target_link_libraries(tumble_openmp INTERFACE OpenMP::OpenMP_CXX)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_definitions(tumble_openmp INTERFACE TUMBLE_OPENMP_LLVM)
+  endif()
+endif()
+message(STATUS "Tumble: OpenMP runtime ${TUMBLE_OPENMP_RUNTIME} (${CMAKE_CXX_COMPILER_ID})")
 find_package(assimp REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)

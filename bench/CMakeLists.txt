@@ -2,4 +2,4 @@
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE tumble_scenes CLI11::CLI11)
 add_executable(bench_sync bench_sync.cpp)
-target_link_libraries(bench_sync PRIVATE CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(bench_sync PRIVATE tumble_engine CLI11::CLI11)

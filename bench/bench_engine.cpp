@@ -10,6 +10,7 @@
 //   phase of a noisy machine. A second table gives each scene's cost per bead-step against the
 //   first scene's, as the median over rounds of the ratio within a round (the flatness target
 //   of issue 5, docs/performance.md).
+#include "engine/OpenMpRuntime.hpp"
 #include "scenes/SceneReader.hpp"
 #include "scenes/Simulation.hpp"
 
@@ -138,6 +139,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember({"sweep", "slots"}));
   CLI11_PARSE(app, argc, argv);
+  std::printf("# OpenMP runtime: %s\n", openmp_runtime_name(openmp_runtime()));
   try {
     return run(o);
   } catch (const std::exception& e) {  // a scene file's error names its file, line and key

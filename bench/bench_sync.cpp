@@ -6,6 +6,8 @@
 // (engine/World.cpp, run_stages_of_step; docs/performance.md, "System calls at every barrier,
 // and the wall contacts of a large bed").
 // A benchmark: it reports, never asserts.
+#include "engine/OpenMpRuntime.hpp"
+
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
@@ -77,8 +79,8 @@ int main(int argc, char** argv) {
     }
   }) - barrier;
 
-  std::printf("# OpenMP synchronisation on %d threads (%d operations a measurement, median of %d)\n", o.threads,
-              o.iterations, o.repeats);
+  std::printf("# OpenMP synchronisation on %d threads (%d operations a measurement, median of %d), %s\n", o.threads,
+              o.iterations, o.repeats, tumble::openmp_runtime_name(tumble::openmp_runtime()));
   std::printf("| operation | us |\n|---|---|\n");
   std::printf("| parallel region (open and close) | %.2f |\n", region);
   std::printf("| barrier | %.2f |\n", barrier);

@@ -5,11 +5,13 @@ PKGS=(build-essential cmake pkg-config
       libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev
       libosmesa6-dev libpng-dev libgtest-dev libgmock-dev
       libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-      libcairo2-dev)
-# --check: also clang with its sanitizer, libFuzzer and OpenMP runtimes, for the sanitized
-# test suite and the fuzz targets (scripts/check-sanitized.sh, called by scripts/test.sh).
+      libcairo2-dev libomp-14-dev)
+# (libomp-14-dev: LLVM's OpenMP runtime, which the GCC build links in place of libgomp; see
+# TUMBLE_OPENMP_RUNTIME in CMakeLists.txt.)
+# --check: also clang with its sanitizer and libFuzzer runtimes, for the sanitized test suite
+# and the fuzz targets (scripts/check-sanitized.sh, called by scripts/test.sh).
 if [ "${1:-}" = "--check" ]; then
-  PKGS+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+  PKGS+=(clang-14 libclang-rt-14-dev)
 fi
 missing=()
 for p in "${PKGS[@]}"; do

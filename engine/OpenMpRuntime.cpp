@@ -1,0 +1,23 @@
+#include "engine/OpenMpRuntime.hpp"
+
+#include <dlfcn.h>
+
+namespace tumble {
+
+OpenMpRuntime openmp_runtime() {
+  return dlsym(RTLD_DEFAULT, "__kmpc_fork_call") ? OpenMpRuntime::Llvm : OpenMpRuntime::Gnu;
+}
+
+const char* openmp_runtime_name(OpenMpRuntime runtime) {
+  return runtime == OpenMpRuntime::Llvm ? "LLVM libomp" : "GNU libgomp";
+}
+
+OpenMpRuntime configured_openmp_runtime() {
+#if defined(TUMBLE_OPENMP_LLVM)
+  return OpenMpRuntime::Llvm;
+#else
+  return OpenMpRuntime::Gnu;
+#endif
+}
+
+}  // namespace tumble
