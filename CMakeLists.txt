@@ -48,7 +48,8 @@ elseif(TUMBLE_OPENMP_RUNTIME STREQUAL "llvm" AND CMAKE_CXX_COMPILER_ID STREQUAL 
   find_library(TUMBLE_LIBOMP NAMES omp PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH)
   if(NOT TUMBLE_LIBOMP)
     message(FATAL_ERROR "TUMBLE_OPENMP_RUNTIME=llvm: libomp is not in /usr/lib/llvm-14/lib; run "
-                        "scripts/install-deps.sh (it installs libomp-14-dev) or configure with -DTUMBLE_OPENMP_RUNTIME=gnu")
+                        "scripts/install-deps.sh (it installs libomp-14-dev), point -DTUMBLE_LIBOMP= at a libomp.so, "
+                        "or configure with -DTUMBLE_OPENMP_RUNTIME=gnu")
   endif()
   target_compile_options(tumble_openmp INTERFACE ${OpenMP_CXX_FLAGS})  # -fopenmp to compile only:
   target_link_libraries(tumble_openmp INTERFACE ${TUMBLE_LIBOMP})     # linking it would add libgomp
