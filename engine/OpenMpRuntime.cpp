@@ -12,6 +12,13 @@ const char* openmp_runtime_name(OpenMpRuntime runtime) {
   return runtime == OpenMpRuntime::Llvm ? "LLVM libomp" : "GNU libgomp";
 }
 
+bool two_openmp_runtimes_loaded() {
+  void* gomp = dlopen("libgomp.so.1", RTLD_LAZY | RTLD_NOLOAD);  // a handle only if already loaded
+  const bool both = gomp != nullptr && openmp_runtime() == OpenMpRuntime::Llvm;
+  if (gomp) dlclose(gomp);
+  return both;
+}
+
 OpenMpRuntime configured_openmp_runtime() {
 #if defined(TUMBLE_OPENMP_LLVM)
   return OpenMpRuntime::Llvm;

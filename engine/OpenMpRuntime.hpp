@@ -12,5 +12,8 @@ OpenMpRuntime openmp_runtime();
 const char* openmp_runtime_name(OpenMpRuntime runtime);  // "LLVM libomp" or "GNU libgomp"
 // The runtime the build was configured for (TUMBLE_OPENMP_RUNTIME; a clang build: libomp).
 OpenMpRuntime configured_openmp_runtime();
+// Whether GCC's libgomp is loaded in this process besides libomp: two runtimes with two thread
+// pools, each unaware of the other's (a link that pulled libgomp in through -fopenmp).
+bool two_openmp_runtimes_loaded();
 
 }  // namespace tumble

@@ -18,6 +18,8 @@ TEST(OpenMpRuntime, IsTheConfiguredOne) {
       << openmp_runtime_name(configured_openmp_runtime());
 }
 
+TEST(OpenMpRuntime, OnlyOneIsLoaded) { EXPECT_FALSE(two_openmp_runtimes_loaded()); }
+
 TEST(OpenMpRuntime, NamesBoth) {
   EXPECT_EQ(std::string(openmp_runtime_name(OpenMpRuntime::Llvm)), "LLVM libomp");
   EXPECT_EQ(std::string(openmp_runtime_name(OpenMpRuntime::Gnu)), "GNU libgomp");
