@@ -4,7 +4,9 @@
 // held before commit 7a109a1: one region, two barriers, one single and one critical. Since
 // then the step holds no single, and on one thread no region and no barrier at all
 // (engine/World.cpp, run_stages_of_step; docs/performance.md, "System calls at every barrier,
-// and the wall contacts of a large bed").
+// and the wall contacts of a large bed"). The header names the runtime it ran on: under GCC's
+// libgomp each barrier is a system call, under LLVM's libomp (the default build) a spin
+// (CMakeLists.txt, TUMBLE_OPENMP_RUNTIME; docs/performance.md, "The OpenMP runtime").
 // A benchmark: it reports, never asserts.
 #include "engine/OpenMpRuntime.hpp"
 

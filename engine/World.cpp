@@ -162,9 +162,10 @@ void World::run_stages_of_step() {
   // only after the drift; a step that builds them leaves the region there and runs detect()
   // and the later stages one by one.
   //
-  // Each OpenMP barrier costs a system call on the development VM (libgomp's last thread to
-  // arrive wakes the others through a futex, 1.4-1.6 us there, even in a team of one;
-  // bench/bench_sync.cpp), so the step holds as few as it can: the drum's new transform is set
+  // Under GCC's libgomp each OpenMP barrier costs a system call on the development VM (its last
+  // thread to arrive wakes the others through a futex, 1.4-1.6 us there, even in a team of one;
+  // bench/bench_sync.cpp; LLVM's libomp, which the default build links, spins instead, 0.84 us
+  // on 2 threads), so the step holds as few as it can: the drum's new transform is set
   // before the region (the drift does not read it), every thread then merges the moves and
   // answers the move check itself (no single and its barrier), and a team of one runs the
   // same code outside any region (orphaned barriers return at once).
