@@ -10,6 +10,11 @@
 //   phase of a noisy machine. A second table gives each scene's cost per bead-step against the
 //   first scene's, as the median over rounds of the ratio within a round (the flatness target
 //   of issue 5, docs/performance.md).
+// - --one-thread-cpus 0,1: each 1-thread measurement runs once on each listed CPU, the thread
+//   held there (bench/CpuAffinity.hpp), and a third table gives every team's speed-up against
+//   each CPU's 1-thread rate and against their mean, round by round: on a machine whose cores
+//   differ in speed, the speed-up against one unpinned 1-thread run depends on the core it got.
+#include "bench/CpuAffinity.hpp"
 #include "engine/OpenMpRuntime.hpp"
 #include "scenes/SceneReader.hpp"
 #include "scenes/Simulation.hpp"
@@ -30,6 +35,7 @@
 #include <string>
 #include <tuple>
 #include <random>
+#include <thread>
 #include <vector>
 
 using namespace tumble;
@@ -82,6 +88,14 @@ struct BenchOptions {
   std::vector<std::string> bead_skin_frames{"drum"};  // each per-bead setting in these frames
   std::vector<std::string> prefetch;  // the force stage's partner prefetch, on and/or off, in turn
   std::vector<std::string> second_sides;  // where the force stage sums second sides, in turn: sweep, slots
+  std::vector<int> one_thread_cpus;  // each 1-thread measurement once on each of these CPUs (none: unpinned)
+};
+
+// A team measured in turn: its thread count, and the CPU a team of one is held to (-1: none).
+struct TeamChoice {
+  int threads = 1;
+  int cpu = -1;
+  std::string label() const { return cpu < 0 ? std::to_string(threads) : "1 on cpu " + std::to_string(cpu); }
 };
 
 // One skin setting measured in turn: a uniform skin, or per-bead skins.
@@ -92,6 +106,9 @@ struct SkinChoice {
   bool prefetch = true;               // WorldSettings::prefetch_partners
   bool second_sides_in_sweep = true;  // WorldSettings::second_sides_in_sweep
 };
+
+// A measurement's key: (scene, team, skin choice), indices into run()'s lists.
+using RateKey = std::tuple<std::size_t, int, std::size_t>;
 
 // Reads, builds, settles and warms up one bed; 0, or 1 when settling or the warm-up failed.
 int set_up(const BenchOptions& o, const std::string& file, Bed& bed);
@@ -138,6 +155,11 @@ int main(int argc, char** argv) {
                  "slots, summed by the accumulation stage), or sweep,slots (the same bits)")
       ->delimiter(',')
       ->check(CLI::IsMember({"sweep", "slots"}));
+  app.add_option("--one-thread-cpus", o.one_thread_cpus,
+                 "run each 1-thread measurement once on each of these CPUs, held there (e.g. 0,1), and give every "
+                 "team's speed-up against each and against their mean")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   std::printf("# OpenMP runtime: %s\n", openmp_runtime_name(openmp_runtime()));
   try {
@@ -193,10 +215,65 @@ int set_up(const BenchOptions& o, const std::string& file, Bed& bed) {
   return 0;
 }
 
+// With teams of one held to CPUs: every larger team's speed-up, round by round, against each
+// CPU's 1-thread rate and against their mean (what the speed-up is on cores of equal speed,
+// when the team uses the CPUs measured alone).
+void print_speedups(const std::vector<Bed>& beds, const std::vector<TeamChoice>& teams,
+                    const std::vector<SkinChoice>& skins, const std::map<RateKey, std::vector<double>>& rate) {
+  std::vector<int> pinned;  // team indices
+  for (std::size_t team = 0; team < teams.size(); ++team)
+    if (teams[team].cpu >= 0) pinned.push_back(static_cast<int>(team));
+  if (pinned.empty()) return;
+  std::printf("\n| scene | beads | threads | skin mm |");
+  for (const int p : pinned) std::printf(" speed-up against %s (median) |", teams[p].label().c_str());
+  std::printf(" against their mean (median) | the rounds' speed-ups against the mean |\n|---|---|---|---|");
+  for (std::size_t k = 0; k <= pinned.size(); ++k) std::printf("---|");
+  std::printf("---|\n");
+  for (std::size_t b = 0; b < beds.size(); ++b)
+    for (std::size_t c = 0; c < skins.size(); ++c)
+      for (std::size_t team = 0; team < teams.size(); ++team) {
+        if (teams[team].threads < 2) continue;
+        const std::vector<double>& mine = rate.at(RateKey{b, static_cast<int>(team), c});
+        std::printf("| %s | %zu | %d | %s |", beds[b].scene.name.c_str(), beds[b].sim->world().beads().size(),
+                    teams[team].threads, skins[c].label.c_str());
+        std::vector<double> against_mean(mine.size(), 0.0);
+        for (const int p : pinned) {
+          const std::vector<double>& alone = rate.at(RateKey{b, p, c});
+          std::vector<double> ratio;
+          for (std::size_t r = 0; r < mine.size(); ++r) {
+            ratio.push_back(mine[r] / alone[r]);
+            against_mean[r] += alone[r] / static_cast<double>(pinned.size());
+          }
+          std::printf(" %.3f |", median(ratio));
+        }
+        std::string list;
+        for (std::size_t r = 0; r < mine.size(); ++r) {
+          against_mean[r] = mine[r] / against_mean[r];
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "%s%.3f", list.empty() ? "" : " ", against_mean[r]);
+          list += buf;
+        }
+        std::printf(" %.3f | %s |\n", median(against_mean), list.c_str());
+      }
+}
+
 int run(BenchOptions o) {
   const std::vector<std::string>& scene_files = o.scene_files;
   const int steps = o.steps, repeats = o.repeats;
-  const std::vector<int>& threads = o.threads;
+  // The teams measured in turn: a team of one on each --one-thread-cpus CPU, or unpinned.
+  std::vector<TeamChoice> teams;
+  const std::vector<int> allowed = CpuPin::allowed();
+  for (const int cpu : o.one_thread_cpus)
+    if (std::find(allowed.begin(), allowed.end(), cpu) == allowed.end())
+      throw std::invalid_argument("--one-thread-cpus: CPU " + std::to_string(cpu) +
+                                  " is not among the CPUs this process may use (" + std::to_string(allowed.size()) +
+                                  " allowed, from " + std::to_string(allowed.front()) + ")");
+  for (const int t : o.threads) {
+    if (t == 1 && !o.one_thread_cpus.empty())
+      for (const int cpu : o.one_thread_cpus) teams.push_back({1, cpu});
+    else
+      teams.push_back({t, -1});
+  }
   // The per-bead settings are checked before any bed is set up (a bad one fails at once).
   if (o.bead_skins.size() % 3 != 0) throw std::invalid_argument("--bead-skins: give MIN_MM,MAX_MM,LOOKAHEAD_MS triples");
   std::vector<PerBeadSkinSettings> per_bead;
@@ -216,7 +293,7 @@ int run(BenchOptions o) {
     if (const int failed = set_up(o, scene_files[b], beds[b])) return failed;
   // Measurement keys: (scene, threads, skin choice); the first scene's skin setting when
   // neither --skins-mm nor --bead-skins is given.
-  using Key = std::tuple<std::size_t, int, std::size_t>;
+  using Key = RateKey;
   std::vector<SkinChoice> skins;
   const auto label_of = [](const SkinChoice& c) {
     char buf[96];
@@ -251,11 +328,12 @@ int run(BenchOptions o) {
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
   for (int r = 0; r < repeats; ++r)
-    for (int t : threads)
+    for (std::size_t team = 0; team < teams.size(); ++team)
       for (std::size_t c = 0; c < skins.size(); ++c)
         for (std::size_t b = 0; b < beds.size(); ++b) {
           World& w = beds[b].sim->world();
-          const Key key{b, t, c};
+          const int t = teams[team].threads;
+          const Key key{b, static_cast<int>(team), c};
           if (skins.size() > 1 || w.settings().finder.skin_m != skins[c].skin_m ||
               w.settings().per_bead_skin.enabled != skins[c].per_bead.enabled) {
             w.set_skin(skins[c].skin_m);
@@ -264,6 +342,13 @@ int run(BenchOptions o) {
           w.set_prefetch_partners(skins[c].prefetch);
           w.set_second_sides_in_sweep(skins[c].second_sides_in_sweep);
           omp_set_num_threads(t);
+          std::unique_ptr<CpuPin> pin;
+          if (teams[team].cpu >= 0) {
+            // The runtime's idle threads spin a while after a team's last region (libomp: 200 ms);
+            // let them go to sleep before the one thread is timed.
+            std::this_thread::sleep_for(std::chrono::milliseconds(300));
+            pin = std::make_unique<CpuPin>(teams[team].cpu);
+          }
           const std::int64_t builds0 = w.diagnostics().rebuilds;
           const StageTimes before = w.stage_times();
           const auto a = std::chrono::steady_clock::now();
@@ -287,13 +372,14 @@ int run(BenchOptions o) {
           d.forces += after.forces - before.forces;
           d.accumulate += after.accumulate - before.accumulate;
           d.observe += after.observe - before.observe;
+          pin.reset();
         }
   std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe | skin mm | steps per build |\n", repeats);
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t b = 0; b < beds.size(); ++b)
     for (std::size_t c = 0; c < skins.size(); ++c)
-      for (int t : threads) {
-        const Key key{b, t, c};
+      for (std::size_t team = 0; team < teams.size(); ++team) {
+        const Key key{b, static_cast<int>(team), c};
         std::string runs;
         for (double x : rate[key]) {
           char buf[32];
@@ -303,8 +389,9 @@ int run(BenchOptions o) {
         const StageTimes& d = stage_sum[key];
         const double tot = d.integrate + d.detect + d.forces + d.accumulate + d.observe;
         const double per_build = builds[key] > 0 ? static_cast<double>(repeats) * steps / builds[key] : 0.0;
-        std::printf("| %s | %zu | %d | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %s | %.1f |\n",
-                    beds[b].scene.name.c_str(), beds[b].sim->world().beads().size(), t, median(rate[key]) / 1e6,
+        std::printf("| %s | %zu | %s | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %s | %.1f |\n",
+                    beds[b].scene.name.c_str(), beds[b].sim->world().beads().size(), teams[team].label().c_str(),
+                    median(rate[key]) / 1e6,
                     runs.c_str(), median(cpu_rate[key]) / 1e6, 100 * d.detect / tot, 100 * d.forces / tot,
                     100 * d.accumulate / tot, 100 * d.integrate / tot, 100 * d.observe / tot, skins[c].label.c_str(),
                     per_build);
@@ -313,9 +400,10 @@ int run(BenchOptions o) {
     std::printf("\n| scene | beads | threads | skin mm | us per bead-step (median) | against %s: median of the rounds' ratios | the rounds' ratios |\n",
                 beds[0].scene.name.c_str());
     std::printf("|---|---|---|---|---|---|---|\n");
-    for (int t : threads)
+    for (std::size_t team = 0; team < teams.size(); ++team)
       for (std::size_t c = 0; c < skins.size(); ++c)
         for (std::size_t b = 0; b < beds.size(); ++b) {
+          const int t = static_cast<int>(team);
           const auto& mine = rate[Key{b, t, c}];
           const auto& first = rate[Key{0, t, c}];
           std::vector<double> ratios;
@@ -326,11 +414,13 @@ int run(BenchOptions o) {
             std::snprintf(buf, sizeof buf, "%s%.3f", list.empty() ? "" : " ", ratios.back());
             list += buf;
           }
-          std::printf("| %s | %zu | %d | %s | %.4f | %.3f | %s |\n", beds[b].scene.name.c_str(),
-                      beds[b].sim->world().beads().size(), t, skins[c].label.c_str(), 1e6 / median(mine),
+          std::printf("| %s | %zu | %s | %s | %.4f | %.3f | %s |\n", beds[b].scene.name.c_str(),
+                      beds[b].sim->world().beads().size(), teams[team].label().c_str(), skins[c].label.c_str(),
+                      1e6 / median(mine),
                       median(ratios), list.c_str());
         }
   }
+  print_speedups(beds, teams, skins, rate);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   for (const Bed& bed : beds) {

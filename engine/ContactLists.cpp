@@ -8,17 +8,6 @@ namespace tumble {
 
 namespace {
 
-// Merge-walks the carried (touching) entries and the new sorted key list; moves each carried
-// entry to the position of its key, when the key is still a candidate.
-template <class Carried, class Key, class MoveFn>
-void carry_over(const std::vector<Carried>& carried, const std::vector<Key>& keys, MoveFn move) {
-  std::size_t a = 0;
-  for (std::size_t b = 0; b < keys.size() && a < carried.size(); ++b) {
-    while (a < carried.size() && carried[a].pair < keys[b]) ++a;
-    if (a < carried.size() && carried[a].pair == keys[b]) move(carried[a], b);
-  }
-}
-
 // CSR offsets of a (first, second)-sorted pair list over its first members: start[i] is the
 // first entry whose first member is at least i. Each entry fills the offsets of the beads after
 // its predecessor's first member up to its own, so the entries run in parallel.
@@ -33,6 +22,17 @@ void first_offsets(const PairVector& pair, std::size_t beads, std::vector<int>& 
     const std::ptrdiff_t own = k == m ? end : pair[k].first;
     for (std::ptrdiff_t i = before + 1; i <= own; ++i) start[i] = static_cast<int>(k);
   }
+}
+
+// Where key sits in a (first, second)-sorted pair list whose CSR offsets over first members
+// are start (beads + 1 of them), or -1 when it is not there.
+template <class PairVector>
+std::ptrdiff_t find_pair(const PairVector& pair, const std::vector<int>& start, const std::pair<int, int>& key) {
+  const std::size_t i = static_cast<std::size_t>(key.first);
+  if (i + 1 >= start.size()) return -1;
+  const auto begin = pair.begin() + start[i], end = pair.begin() + start[i + 1];
+  const auto at = std::lower_bound(begin, end, key);
+  return at == end || *at != key ? -1 : at - pair.begin();
 }
 
 }  // namespace
@@ -86,12 +86,8 @@ void BeadPairList::rebuild(std::vector<std::pair<int, int>>& new_pairs, std::siz
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < old_m; ++k) {
     if (!old_touching_[k]) continue;
-    const std::size_t i = static_cast<std::size_t>(old_pair[k].first);
-    if (i >= beads) continue;
-    const auto begin = pair.begin() + first_start[i], end = pair.begin() + first_start[i + 1];
-    const auto at = std::lower_bound(begin, end, old_pair[k]);
-    if (at == end || *at != old_pair[k]) continue;
-    const std::size_t b = static_cast<std::size_t>(at - pair.begin());
+    const std::ptrdiff_t b = find_pair(pair, first_start, old_pair[k]);
+    if (b < 0) continue;
     tangential_spring[b] = old_tangential_spring_[k];
     if (keeps_rolling_spring) rolling_spring[b] = old_rolling_spring_[k];
     touching[b] = 1;
@@ -132,18 +128,39 @@ void WallCandidateList::assign_touching(const std::vector<Touching>& contacts) {
 }
 
 void WallCandidateList::rebuild(WallCandidates& found, std::size_t beads) {
-  collect_touching(carried_);
+  // The old list moves to the spare buffers (found receives the old pairs and triangles), the
+  // new one takes its place. Each touching candidate of the old list finds its own place among
+  // its bead's new candidates (sorted by body), so the slots carry over in parallel, as the
+  // bead pairs' histories do; a candidate no longer found is dropped. (A serial merge walk did
+  // this before: on 2 threads it took 142 us a build of drum100, more than on one, as it read
+  // every slot the other thread's force stage had written.)
   pair.swap(found.pair);
   triangle_start.swap(found.triangle_start);
   triangles.swap(found.triangles);
-  const std::size_t m = pair.size();
-  slots.assign(m, {});
-  touching.assign(m, 0);
-  carry_over(carried_, pair, [&](const Touching& c, std::size_t b) {
-    slots[b] = c.slots;
-    touching[b] = 1;
-  });
+  old_slots_.swap(slots);
+  old_touching_.swap(touching);
+  const std::vector<std::pair<int, int>>& old_pair = found.pair;
   first_offsets(pair, beads, bead_start);
+  const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pair.size());
+  const std::ptrdiff_t old_m = static_cast<std::ptrdiff_t>(old_pair.size());
+  slots.resize(m);
+  touching.resize(m);
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t b = 0; b < m; ++b) {
+      slots[b] = {};
+      touching[b] = 0;
+    }
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t k = 0; k < old_m; ++k) {
+      if (!old_touching_[k]) continue;
+      const std::ptrdiff_t b = find_pair(pair, bead_start, old_pair[k]);
+      if (b < 0) continue;
+      slots[b] = old_slots_[k];
+      touching[b] = 1;
+    }
+  }
 }
 
 void remap_beads(BeadPairList& list, const std::vector<int>& map) {

@@ -117,7 +117,8 @@ struct WallCandidateList {
   void collect_touching(std::vector<Touching>& out) const;
 
  private:
-  std::vector<Touching> carried_;  // reused by rebuild
+  std::vector<std::array<WallContactSlot, kSlots>> old_slots_;  // rebuild's spare buffers
+  std::vector<std::uint8_t> old_touching_;
 };
 
 // Applies an old -> new bead index map (-1 = removed; any permutation of the rest) to a

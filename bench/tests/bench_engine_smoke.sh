@@ -52,6 +52,20 @@ grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, second sides in slots \| [0-9.]+
 bad=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --second-sides heap 2>&1)
 [ $? -ne 0 ] || fail "--second-sides heap should fail: $bad"
 
+# Teams of one held to a CPU: a row per CPU, and the speed-ups against each and their mean.
+cpu=$(taskset -pc $$ 2>/dev/null | sed -E 's/.*: *([0-9]+).*/\1/')
+out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1,2 --warmup-steps 5 \
+  --one-thread-cpus "${cpu:-0}" 2>&1) || fail "--one-thread-cpus ${cpu:-0}: exit $?: $out"
+echo "$out"
+grep -Eq "^\| bench-drum100 \| 2734 \| 1 on cpu ${cpu:-0} \| [0-9.]+ \|" <<<"$out" || fail "no row for the thread held to CPU ${cpu:-0}"
+grep -q "speed-up against 1 on cpu ${cpu:-0} (median)" <<<"$out" || fail "no speed-up table against the held thread"
+grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \|$' <<<"$out" ||
+  fail "no speed-up row for 2 threads"
+nocpu=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --one-thread-cpus 100000 2>&1)
+rc=$?
+[ "$rc" -eq 2 ] || fail "--one-thread-cpus 100000: exit $rc, expected 2 ($nocpu)"
+grep -q "CPU 100000 is not among the CPUs" <<<"$nocpu" || fail "a CPU the process may not use: the message does not say so: $nocpu"
+
 bad=$("$bench" "$src/bench/no-such-scene.yaml" 2>&1)
 rc=$?
 [ "$rc" -eq 2 ] || fail "a missing scene: exit $rc, expected 2 ($bad)"
