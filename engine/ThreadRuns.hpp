@@ -12,9 +12,14 @@
 // Equal work is not equal time when the cores differ: another process on one core, a slower
 // virtual CPU (the development VM's two have run 1.4x apart), or a run whose beads are costlier
 // per unit of counted work. Each thread's share of the work therefore follows its measured
-// speed: learn() takes every thread's force-stage seconds since the last cut, and the next cut
+// speed: learn() takes every thread's seconds in its run since the last cut (every per-bead
+// stage: the drift, the force stage, the accumulation, the closing kick), and the next cut
 // gives each thread work in proportion to work per second, half way from the old shares (so
-// that one noisy interval cannot swing the cut). Which thread computes a bead never changes a
+// that one noisy interval cannot swing the cut). The stages' barriers make the step as slow
+// as its slowest thread at each; a run with more beads per unit of counted work is slower in
+// all of them, so one cut that evens the sum evens each (drum100, 2 threads, 18 December:
+// timed from the force stage alone, the upper run held 61 % of the force work and took 22.6 us
+// a step to integrate against the lower run's 14.1, and the lower thread waited 19 us a step). Which thread computes a bead never changes a
 // result: every sum runs in a fixed order per bead.
 #include <algorithm>
 #include <cstddef>

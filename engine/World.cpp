@@ -235,6 +235,7 @@ LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* ce
   // The two largest moves since the last list build are found here, in the same pass (detect()).
   const bool track = x_at_build_.size() == n;
   LargestMoves moves;
+  const double start = omp_get_wtime();
   const auto [first, last] = runs_.beads(me, team, n);
   const HalfKick kick(b, h);
   Eigen::Vector3d* x = b.x.data();
@@ -261,7 +262,12 @@ LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* ce
       b.force[i].setZero();
       b.torque[i].setZero();
     }
+  add_run_seconds(me, omp_get_wtime() - start);
   return moves;
+}
+
+void World::add_run_seconds(int me, double seconds) {
+  if (static_cast<std::size_t>(me) < force_scratch_.size()) force_scratch_[me].seconds += seconds;
 }
 
 void World::adopt_moves(const LargestMoves& moves) {
@@ -404,7 +410,8 @@ void World::cut_thread_runs(int threads) {
   // laws each, weighted 4) and its beads. Once per list build and team size (the work counts
   // change only with the lists). Stale lists of the right size give a fair cut too; without
   // lists the stages split the beads evenly. The threads' shares follow their speed in the
-  // force stage since the last cut (ThreadRuns::learn).
+  // per-bead stages since the last cut (ThreadRuns::learn): the drift, the force stage, the
+  // accumulation and the closing kick, each timed in its thread's run (add_run_seconds).
   const std::size_t n = beads_.size();
   if (runs_.valid_for(n, threads) || pairs_.first_start.size() != n + 1 || walls_.bead_start.size() != n + 1)
     return;
@@ -528,7 +535,7 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
       }
     }
   }
-  scratch.seconds += omp_get_wtime() - run_start;
+  add_run_seconds(me, omp_get_wtime() - run_start);
   return worst;
 }
 
@@ -623,6 +630,7 @@ void World::accumulate_run(int me, int team) {
   // sides of their touching pairs in pair order, from zero (the sum the sweep forms for the
   // others), then their own force and gravity, as the sweep does.
   auto& b = beads_;
+  const double start = omp_get_wtime();
   const Eigen::Vector3d g = settings_.gravity_m_s2;
   const auto [first, last] = runs_.beads(me, team, b.size());
   const int* second_start = pairs_.second_start.data();
@@ -641,6 +649,7 @@ void World::accumulate_run(int me, int team) {
     b.force[j] = (b.force[j] + f) + b.mass[j] * g;
     b.torque[j] = b.torque[j] + t;
   }
+  add_run_seconds(me, omp_get_wtime() - start);
 }
 
 void World::integrate_velocities() {
@@ -664,6 +673,7 @@ World::VelocityChecks World::integrate_velocities_run(int me, int team) {
   // whether any bead left the drum.
   const Containment& box = settings_.containment;
   VelocityChecks checks;
+  const double start = omp_get_wtime();
   const auto [first, last] = runs_.beads(me, team, b.size());
   const HalfKick kick(b, h);
   const Eigen::Vector3d* x = b.x.data();
@@ -677,6 +687,7 @@ World::VelocityChecks World::integrate_velocities_run(int me, int team) {
     if (std::isnan(probe)) checks.first_non_finite = std::min<std::int64_t>(checks.first_non_finite, i);
     if (box.radius_m > 0 && outside_drum(x[i], radius[i])) checks.any_outside = true;
   }
+  add_run_seconds(me, omp_get_wtime() - start);
   return checks;
 }
 

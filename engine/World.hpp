@@ -228,9 +228,12 @@ class World {
   struct ForceScratch {
     std::vector<int> touching;
     std::vector<Eigen::Vector3d> force, torque;
-    double seconds = 0;  // s, in its run of blocks since the last cut of the runs
+    double seconds = 0;  // s, in its run's per-bead stages since the last cut of the runs
   };
   std::vector<ForceScratch> force_scratch_;
+  // Adds a per-bead stage's seconds in thread me's run to what the next cut learns from (the
+  // drift, the force stage, the accumulation and the closing kick: every stage cut by runs_).
+  void add_run_seconds(int me, double seconds);
   static constexpr std::size_t kForceBlock = 64;  // beads per block of the force stage
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
