@@ -214,8 +214,9 @@ struct BulletContactFinder::Impl {
   double cos_merge = 1;
   // Rebuild scratch, reused (no allocation once warm).
   std::vector<std::pair<int, int>> wall_scratch;
-  // Per thread, the bead-wall candidates it kept, each one's end in its triangles.
-  struct WallPart {
+  // Per thread, the bead-wall candidates it kept, each one's end in its triangles; a cache line
+  // each, as the threads append at once (CellGridPairFinder::ThreadPairs).
+  struct alignas(64) WallPart {
     std::vector<std::pair<int, int>> pair;
     std::vector<int> triangle_end;
     std::vector<int> triangles;

@@ -95,7 +95,7 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
       if (static_cast<int>(thread_pairs_.size()) < threads) thread_pairs_.resize(threads);
       if (static_cast<int>(thread_partners_.size()) < threads) thread_partners_.resize(threads);
     }
-    auto& mine = thread_pairs_[omp_get_thread_num()];
+    auto& mine = thread_pairs_[omp_get_thread_num()].pairs;
     mine.clear();
     std::vector<int>& partners = thread_partners_[omp_get_thread_num()];
     Lanes lane_index;
@@ -137,7 +137,7 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
       }
       for (int f = 0; f < found; ++f) mine.emplace_back(std::min(i, partners[f]), std::max(i, partners[f]));
     }
-    join_in_thread_order([&](int t) -> const auto& { return thread_pairs_[t]; }, found_, join_offset_);
+    join_in_thread_order([&](int t) -> const auto& { return thread_pairs_[t].pairs; }, found_, join_offset_);
   }
   // In (i, j) order: stable by i, then each bead's partners sorted.
   counting_sort(

@@ -65,7 +65,13 @@ class CellGridPairFinder {
   std::vector<int> cell_beads_;
   std::vector<int> slot_, sort_scratch_;  // the counting sort's slot per bead and its scratch
   std::vector<double> sx_, sy_, sz_, sr_;  // cell order, padded: centre (m), radius (m)
-  std::vector<std::vector<std::pair<int, int>>> thread_pairs_;  // per thread, as found (min, max)
+  // Per thread, its pairs as found (min, max), a cache line each: the threads append at once,
+  // and two vectors' ends in one line moved it between the cores at every pair found (the
+  // scan took 1.35x as long per bead on 2 threads as on 1, drum100, 18 December).
+  struct alignas(64) ThreadPairs {
+    std::vector<std::pair<int, int>> pairs;
+  };
+  std::vector<ThreadPairs> thread_pairs_;
   std::vector<std::pair<int, int>> found_;     // all threads' pairs joined, grouped by the finding bead
   std::vector<int> pair_start_, pair_slot_;  // counting sort of found_ by the smaller bead index
   std::vector<std::vector<int>> thread_partners_;  // per thread, one bead's partners as found

@@ -45,8 +45,11 @@ class ThreadRuns {
     double before = 0;  // the shares of threads [0, t)
     for (std::size_t t = 1; t < team; ++t) {
       before += share_[t - 1];
+      // The block boundary nearest the target (rounding down always short-changed the lower
+      // threads by up to a block: 2.3 % of drum100's work, which learn() could not undo).
       const double target = total * before;
       while (block < blocks && work_before(block + 1) <= target) ++block;
+      if (block < blocks && work_before(block + 1) - target < target - work_before(block)) ++block;
       first_block_[t] = block;
     }
     work_.resize(team);

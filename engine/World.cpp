@@ -178,6 +178,8 @@ void World::run_stages_of_step() {
   move_kinematic_bodies();
   bool rebuild = false;
   VelocityChecks checks;
+  forces_done_.reserve(threads);
+  const std::uint64_t token = ++stage_token_;  // this step's, for forces_done_
   double t_moved = t0, t_forces = t0, t_accumulated = t0;  // thread 0's clock, s (the move check in t_moved)
   const auto stages = [&](int me, int team) {
     // The drift also writes the force stage's copy of the centres, so that the barrier below
@@ -196,13 +198,17 @@ void World::run_stages_of_step() {
     }
     if (build) return;
     run_worst_[me] = forces_run(me, team, true);
-#pragma omp barrier
+    // No barrier: this thread's beads whose sums are complete (not in slots) are kicked at
+    // once; those in slots wait for the slots' writers, the threads below (engine/RunFlags.hpp).
+    // Neither kick writes a bead that a thread still in its force stage reads: a thread below
+    // reads only this run's beads whose first partner lies below the run, which are in slots.
+    forces_done_.raise(me, token);
     if (me == 0) t_forces = omp_get_wtime();
-    // (every pair's second side is written before any bead sums them)
+    VelocityChecks mine = integrate_velocities_run(me, team, KickBeads::SumsComplete);
+    forces_done_.wait_below(me, token);
     accumulate_run(me, team);
     if (me == 0) t_accumulated = omp_get_wtime();
-    // The same beads as accumulate_run's, so no barrier between them.
-    const VelocityChecks mine = integrate_velocities_run(me, team);
+    mine.merge(integrate_velocities_run(me, team, KickBeads::InSlots));
 #pragma omp critical(tumble_velocity_checks)
     checks.merge(mine);
   };
@@ -666,7 +672,7 @@ void World::integrate_velocities() {
   times_.integrate += omp_get_wtime() - t0;
 }
 
-World::VelocityChecks World::integrate_velocities_run(int me, int team) {
+World::VelocityChecks World::integrate_velocities_run(int me, int team, KickBeads which) {
   const double h = 0.5 * settings_.time_step_s;
   auto& b = beads_;
   // observe()'s checks are found in the same pass: the first bead with a non-finite state and
@@ -680,7 +686,11 @@ World::VelocityChecks World::integrate_velocities_run(int me, int team) {
   const Eigen::Vector3d* v = b.v.data();
   const Eigen::Vector3d* w = b.w.data();
   const double* radius = b.radius.data();
+  const std::uint8_t* in_slots = sums_in_slots_.data();
+  const bool all = which == KickBeads::All || sums_in_slots_.size() != b.size();
+  const std::uint8_t skip = which == KickBeads::SumsComplete ? 1 : 0;  // in_slots[i] == skip: not this pass's
   for (std::size_t i = first; i < last; ++i) {
+    if (!all && in_slots[i] == skip) continue;
     kick(i);
     // a - a is 0 for a finite a and NaN otherwise: one test for the nine values, no branch.
     const double probe = ((x[i] - x[i]) + (v[i] - v[i]) + (w[i] - w[i])).sum();

@@ -23,6 +23,7 @@
 #include "engine/LargestMoves.hpp"
 #include "engine/ThreadRuns.hpp"
 #include "engine/PackedPosition.hpp"
+#include "engine/RunFlags.hpp"
 #include "engine/WorldSettings.hpp"
 #include "engine/WorldState.hpp"
 
@@ -185,7 +186,10 @@ class World {
       any_outside = any_outside || o.any_outside;
     }
   };
-  VelocityChecks integrate_velocities_run(int me, int team);
+  // The closing kick of thread me's run: every bead, or those whose sums were complete after
+  // the force stage (not in slots), or those summed from their slots (accumulate_run).
+  enum class KickBeads { All, SumsComplete, InSlots };
+  VelocityChecks integrate_velocities_run(int me, int team, KickBeads which = KickBeads::All);
   void adopt_checks(const VelocityChecks& checks);
   // Cuts runs_ for a team of threads, unless it is cut for them and the present lists.
   void cut_thread_runs(int threads);
@@ -225,7 +229,7 @@ class World {
   StageTimes times_;
   // Per thread, the force stage's block buffers (touching pairs of a block of beads and their
   // results on the first bead); they only grow.
-  struct ForceScratch {
+  struct alignas(64) ForceScratch {  // a cache line each: each thread writes its own at once
     std::vector<int> touching;
     std::vector<Eigen::Vector3d> force, torque;
     double seconds = 0;  // s, in its run's per-bead stages since the last cut of the runs
@@ -238,6 +242,8 @@ class World {
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
   std::vector<LargestMoves> run_moves_;  // run_stages_of_step(): each thread's two largest moves
+  RunFlags forces_done_;                 // ... each thread's force stage done, this step
+  std::uint64_t stage_token_ = 0;        // ... the step's token for forces_done_
   std::vector<double> run_worst_;        // ... and its largest overlap ratio
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
                                         // (or by the drift, in run_stages_of_step)
