@@ -79,7 +79,9 @@ TEST(ThreadRuns, SharesFollowTheThreadsSpeedHalfWayPerLearn) {
     const double w0 = work_of(runs, 0, work), w1 = work_of(runs, 1, work);
     const double before = runs.share(1);
     runs.learn({w0 * 1.0, w1 * 2.0});
-    if (round == 0) EXPECT_NEAR(runs.share(1), 0.5 * (0.5 + 1.0 / 3.0), 2e-3);  // half way
+    if (round == 0) {
+      EXPECT_NEAR(runs.share(1), 0.5 * (0.5 + 1.0 / 3.0), 2e-3);  // half way
+    }
     EXPECT_LE(runs.share(1), before + 1e-12);  // never overshoots
     EXPECT_NEAR(runs.share(0) + runs.share(1), 1.0, 1e-12);
     runs.cut(1000 * 64, 64, 2, work);
@@ -102,4 +104,22 @@ TEST(ThreadRuns, AStalledOrEmptyIntervalDoesNotStarveAThread) {
   }
   EXPECT_GT(runs.share(1), 0.04);  // a tenth of an even share, less the normalisation
   EXPECT_GT(runs.blocks(1).second, runs.blocks(1).first);
+}
+
+TEST(ThreadRuns, TheCutIsTheBlockBoundaryNearestTheShare) {
+  // 43 blocks of equal work (drum100's 2,734 beads): half the work is 21.5 blocks. Rounding
+  // down gave thread 0 the 21 blocks whatever its share; a share of 0.51 (21.93 blocks) must
+  // give it 22.
+  RunningWork work{std::vector<double>(43, 1.0)};
+  ThreadRuns runs;
+  runs.cut(2734, 64, 2, work);
+  EXPECT_EQ(runs.blocks(0).second, 21u);  // 21.5: either is nearest; the lower one
+  // Thread 1 a little slower per unit of work, until thread 0's share is near 0.51.
+  for (int round = 0; round < 20 && runs.share(0) < 0.509; ++round) {
+    runs.learn({work_of(runs, 0, work) * 1.0, work_of(runs, 1, work) * 1.05});
+    runs.cut(2734, 64, 2, work);
+  }
+  ASSERT_GT(runs.share(0), 0.505);
+  ASSERT_LT(runs.share(0), 0.52);
+  EXPECT_EQ(runs.blocks(0).second, 22u) << "share " << runs.share(0);
 }
