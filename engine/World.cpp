@@ -180,7 +180,7 @@ void World::run_stages_of_step() {
   VelocityChecks checks;
   forces_done_.reserve(threads);
   const std::uint64_t token = ++stage_token_;  // this step's, for forces_done_
-  double t_moved = t0, t_forces = t0, t_accumulated = t0;  // thread 0's clock, s (the move check in t_moved)
+  double t_moved = t0, t_forces = t0, t_kicked = t0, t_accumulated = t0;  // thread 0's clock, s (the move check in t_moved)
   const auto stages = [&](int me, int team) {
     // The drift also writes the force stage's copy of the centres, so that the barrier below
     // serves both (one barrier less per step).
@@ -205,6 +205,7 @@ void World::run_stages_of_step() {
     forces_done_.raise(me, token);
     if (me == 0) t_forces = omp_get_wtime();
     VelocityChecks mine = integrate_velocities_run(me, team, KickBeads::SumsComplete);
+    if (me == 0) t_kicked = omp_get_wtime();
     forces_done_.wait_below(me, token);
     accumulate_run(me, team);
     if (me == 0) t_accumulated = omp_get_wtime();
@@ -230,8 +231,8 @@ void World::run_stages_of_step() {
   last_max_overlap_ = *std::max_element(run_worst_.begin(), run_worst_.end());
   adopt_checks(checks);
   times_.forces += t_forces - t_moved;
-  times_.accumulate += t_accumulated - t_forces;
-  times_.integrate += t_end - t_accumulated;
+  times_.accumulate += t_accumulated - t_kicked;
+  times_.integrate += (t_kicked - t_forces) + (t_end - t_accumulated);
 }
 
 LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* centres, double t_end) {
