@@ -223,7 +223,9 @@ void print_speedups(const std::vector<Bed>& beds, const std::vector<TeamChoice>&
   std::vector<int> pinned;  // team indices
   for (std::size_t team = 0; team < teams.size(); ++team)
     if (teams[team].cpu >= 0) pinned.push_back(static_cast<int>(team));
-  if (pinned.empty()) return;
+  const bool teams_of_more =
+      std::any_of(teams.begin(), teams.end(), [](const TeamChoice& team) { return team.threads >= 2; });
+  if (pinned.empty() || !teams_of_more) return;
   std::printf("\n| scene | beads | threads | skin mm |");
   for (const int p : pinned) std::printf(" speed-up against %s (median) |", teams[p].label().c_str());
   std::printf(" against their mean (median) | the rounds' speed-ups against the mean |\n|---|---|---|---|");

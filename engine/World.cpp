@@ -687,11 +687,13 @@ World::VelocityChecks World::integrate_velocities_run(int me, int team, KickBead
   const Eigen::Vector3d* v = b.v.data();
   const Eigen::Vector3d* w = b.w.data();
   const double* radius = b.radius.data();
+  // Every bead, or those whose flag from the force stage just run is want (0: complete after
+  // it, 1: summed from their slots); the force stage sized and set the flags for every bead.
   const std::uint8_t* in_slots = sums_in_slots_.data();
-  const bool all = which == KickBeads::All || sums_in_slots_.size() != b.size();
-  const std::uint8_t skip = which == KickBeads::SumsComplete ? 1 : 0;  // in_slots[i] == skip: not this pass's
+  const bool every = which == KickBeads::All;
+  const std::uint8_t want = which == KickBeads::InSlots ? 1 : 0;
   for (std::size_t i = first; i < last; ++i) {
-    if (!all && in_slots[i] == skip) continue;
+    if (!every && in_slots[i] != want) continue;
     kick(i);
     // a - a is 0 for a finite a and NaN otherwise: one test for the nine values, no branch.
     const double probe = ((x[i] - x[i]) + (v[i] - v[i]) + (w[i] - w[i])).sum();
