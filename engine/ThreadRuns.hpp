@@ -15,12 +15,13 @@
 // speed: learn() takes every thread's seconds in its run since the last cut (every per-bead
 // stage: the drift, the force stage, the accumulation, the closing kick), and the next cut
 // gives each thread work in proportion to work per second, half way from the old shares (so
-// that one noisy interval cannot swing the cut). The stages' barriers make the step as slow
-// as its slowest thread at each; a run with more beads per unit of counted work is slower in
-// all of them, so one cut that evens the sum evens each (drum100, 2 threads, 18 December:
-// timed from the force stage alone, the upper run held 61 % of the force work and took 22.6 us
-// a step to integrate against the lower run's 14.1, and the lower thread waited 19 us a step). Which thread computes a bead never changes a
-// result: every sum runs in a fixed order per bead.
+// that one noisy interval cannot swing the cut). Timed from the force stage alone, the cut
+// left the cheap stages out of balance: on drum100 (2 threads, 18 December) the upper run held
+// 61 % of the force work, took 22.6 us a step to integrate against the lower run's 14.1, and
+// the lower thread waited 19 us a step. Timed over every stage, the two threads' busy times
+// agree within 1 %; the stages still differ a little each (the drift by 2.7 us), and the drift's
+// barrier costs that. Which thread computes a bead never changes a result: every sum runs in
+// a fixed order per bead.
 #include <algorithm>
 #include <cstddef>
 #include <utility>
