@@ -405,9 +405,8 @@ int run(BenchOptions o) {
     for (std::size_t team = 0; team < teams.size(); ++team)
       for (std::size_t c = 0; c < skins.size(); ++c)
         for (std::size_t b = 0; b < beds.size(); ++b) {
-          const int t = static_cast<int>(team);
-          const auto& mine = rate[Key{b, t, c}];
-          const auto& first = rate[Key{0, t, c}];
+          const auto& mine = rate[Key{b, static_cast<int>(team), c}];
+          const auto& first = rate[Key{0, static_cast<int>(team), c}];
           std::vector<double> ratios;
           std::string list;
           for (std::size_t r = 0; r < mine.size(); ++r) {

@@ -242,9 +242,11 @@ class World {
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
   std::vector<LargestMoves> run_moves_;  // run_stages_of_step(): each thread's two largest moves
-  RunFlags forces_done_;                 // ... each thread's force stage done, this step
-  std::uint64_t stage_token_ = 0;        // ... the step's token for forces_done_
   std::vector<double> run_worst_;        // ... and its largest overlap ratio
+  RunFlags forces_done_;                 // ... each thread's force stage done, this step
+  // ... the step's token for forces_done_: a count of its own, not step_, which a restored
+  // state can set back (a flag left from a later step must never read as raised).
+  std::uint64_t stage_token_ = 0;
   std::vector<PackedPosition> packed_;  // centres and radii, copied at the start of the force stage
                                         // (or by the drift, in run_stages_of_step)
   std::vector<std::uint8_t> sums_in_slots_;  // per bead, set by the force stage: its second sides
