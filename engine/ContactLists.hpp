@@ -12,13 +12,6 @@
 
 namespace tumble {
 
-// Constants of one candidate pair that depend only on the two beads (filled by the World at
-// each list build).
-struct PairConstants {
-  double radius_star = 0;       // R*, m
-  double mass_star = 0;         // m*, kg
-};
-
 // Bead-bead Verlet list, sorted by (i, j), i < j.
 //
 // History is stored per candidate as struct of arrays: the tangential spring always, the
@@ -29,7 +22,6 @@ struct PairConstants {
 // reached their size.
 struct BeadPairList {
   std::vector<std::pair<int, int>> pair;
-  std::vector<PairConstants> constants;
   std::vector<Eigen::Vector3d> tangential_spring;  // xi, m
   std::vector<Eigen::Vector3d> rolling_spring;     // N m; empty unless keeps_rolling_spring
   bool keeps_rolling_spring = false;

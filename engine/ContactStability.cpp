@@ -2,6 +2,7 @@
 // at the present positions, found in the candidate lists (serial, deterministic; called with
 // the diagnostics, so it needs nothing that a checkpoint does not hold).
 #include "engine/ContactStability.hpp"
+#include "contact/EffectiveProperties.hpp"
 #include "engine/World.hpp"
 
 #include <cmath>
@@ -23,7 +24,7 @@ ContactStability World::contact_stability() const {
     const double overlap = b.radius[i] + b.radius[j] - (b.x[i] - b.x[j]).norm();
     if (!(overlap > 0)) continue;
     const ContactConstants& c = coefficients(b.material[i], b.material[j]);
-    const double normal = 2.0 * c.youngs_star * std::sqrt(pairs_.constants[k].radius_star * overlap);
+    const double normal = 2.0 * c.youngs_star * std::sqrt(effective_radius(b.radius[i], b.radius[j]) * overlap);
     const double tangential = c.tangential_stiffness_ratio * normal;
     share(i, normal, tangential, b.radius[i] - 0.5 * overlap);
     share(j, normal, tangential, b.radius[j] - 0.5 * overlap);

@@ -31,11 +31,12 @@ inline void prefetch_lines(const T* first, const T* last) {
 }
 
 // Requests every bead from `fetched` up to (not including) `reach` and advances `fetched`:
-// its centre record, velocity, spin and constants read by a batch, and the lines its second
-// sides are written to: its force and torque when the sweep sums them (sink.direct), else
-// every line of its second-side slots (a bead has about 4, 192 bytes; requesting only the
-// first line was 5 % slower on 1 thread and 10 % on 2 in the 113,021-bead bed,
-// docs/performance.md, "Second sides summed in the sweep, and every second-side line requested").
+// its centre record, velocity, spin, mass, inverse inertia and material read by a batch, and
+// the lines its second sides are written to: its force and torque when the sweep sums them
+// (sink.direct), else every line of its second-side slots (a bead has about 4, 192 bytes;
+// requesting only the first line was 5 % slower on 1 thread and 10 % on 2 in the 113,021-bead
+// bed, docs/performance.md, "Second sides summed in the sweep, and every second-side line
+// requested").
 inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, const BeadPairList& pairs,
                               const SecondSideSink& sink, std::size_t reach, std::size_t& fetched) {
   const int* second_start = pairs.second_start.data();
@@ -53,6 +54,7 @@ inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, 
     if (fetched % 8 == 0) {  // fields of 8 bytes or less: a request per 8 beads covers them
       __builtin_prefetch(b.inv_inertia.data() + fetched, 0, 3);
       __builtin_prefetch(b.material.data() + fetched, 0, 3);
+      __builtin_prefetch(b.mass.data() + fetched, 0, 3);
     }
   }
 }
@@ -65,6 +67,17 @@ inline void prefetch_partners(const BeadState& b, const PackedPosition* packed, 
 inline std::size_t partners_reach(const BeadPairList& pairs, std::size_t i0, std::size_t i1) {
   const int k0 = pairs.first_start[i0], k1 = pairs.first_start[i1];
   return k1 > k0 ? static_cast<std::size_t>(pairs.pair[k1 - 1].second) + 1 : i1;
+}
+
+// Requests the line that partners_reach(pairs, i0, i1) reads: the last pair of the beads
+// before i1. The force stage asks for it one block before it calls partners_reach. Lying a
+// block's pairs ahead of the sweep (about 1.8 KB at 3.5 candidates per bead), it is beyond
+// the hardware's stream, and read without a request it waited on memory once a block (3.5 %
+// of the force stage's samples in the 113,021-bead bed, docs/performance.md, "Fewer bytes
+// per bead-step").
+inline void prefetch_reach(const BeadPairList& pairs, std::size_t i1) {
+  const int k1 = pairs.first_start[i1];
+  if (k1 > 0) __builtin_prefetch(pairs.pair.data() + (k1 - 1), 0, 3);
 }
 
 }  // namespace tumble

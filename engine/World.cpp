@@ -248,6 +248,18 @@ LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* ce
   Eigen::Vector3d* x = b.x.data();
   const Eigen::Vector3d* v = b.v.data();
   const Eigen::Vector3d* at_build = x_at_build_.data();
+  // The force stage's copy of the centres is written in the same pass, while the bead's lines
+  // are in the cache: the kick has used the forces, which start again at zero. (A second pass
+  // read x, the forces and the torques again, from memory in a bed larger than the caches.)
+  const double* radius = b.radius.data();
+  Eigen::Vector3d* force = b.force.data();
+  Eigen::Vector3d* torque = b.torque.data();
+  const auto copy_for_forces = [&](std::size_t i) {
+    if (!centres) return;
+    centres[i] = {x[i].x(), x[i].y(), x[i].z(), radius[i]};
+    force[i].setZero();
+    torque[i].setZero();
+  };
   if (track && settings_.per_bead_skin.enabled && bead_skin_.size() == n) {
     const double* skin = bead_skin_.data();
     const MoveFrame frame = move_frame(t_end);  // where the drum is when they are checked
@@ -255,20 +267,16 @@ LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* ce
       kick(i);
       x[i] += v[i] * dt;
       moves.add_excess(frame.move(x[i], at_build[i]) - skin[i]);
+      copy_for_forces(i);
     }
   } else {
     for (std::size_t i = first; i < last; ++i) {
       kick(i);
       x[i] += v[i] * dt;
       if (track) moves.add((x[i] - at_build[i]).squaredNorm());  // (a rebuild is due when per-bead skins lack)
+      copy_for_forces(i);
     }
   }
-  if (centres)  // the force stage follows: the kick has used the forces, which start again at zero
-    for (std::size_t i = first; i < last; ++i) {
-      centres[i] = {x[i].x(), x[i].y(), x[i].z(), b.radius[i]};
-      b.force[i].setZero();
-      b.torque[i].setZero();
-    }
   add_run_seconds(me, omp_get_wtime() - start);
   return moves;
 }
@@ -368,23 +376,8 @@ void World::reorder_beads(const std::vector<int>& order) {
 
 void World::adopt_found_lists() {
   pairs_.rebuild(scratch_pairs_, beads_.size());
-  fill_pair_constants();
   walls_.rebuild(scratch_walls_, beads_.size());
   runs_.clear();  // the thread runs are cut anew for these lists
-}
-
-void World::fill_pair_constants() {
-  // Per-candidate constants, once per list build instead of every step.
-  const auto& b = beads_;
-  pairs_.constants.resize(pairs_.size());
-  const std::size_t np = pairs_.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < np; ++k) {
-    const auto [i, j] = pairs_.pair[k];
-    PairConstants& pc = pairs_.constants[k];
-    pc.radius_star = effective_radius(b.radius[i], b.radius[j]);
-    pc.mass_star = effective_mass(b.mass[i], b.mass[j]);
-  }
 }
 
 void World::update_contacts_and_forces() {
@@ -494,9 +487,13 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   for (std::size_t block = first_block; block < last_block; ++block) {
     const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
     const int k0 = first_start[i0], k1 = first_start[i1];
-    // This block's and the next block's partners (the first block requests both).
-    if (prefetch)
-      prefetch_partners(b, packed, pairs_, sink, partners_reach(pairs_, i0, std::min(n, i1 + kForceBlock)), fetched);
+    // This block's and the next block's partners (the first block requests both), and the
+    // pair that the next block's partners_reach reads.
+    if (prefetch) {
+      const std::size_t i2 = std::min(n, i1 + kForceBlock);
+      prefetch_partners(b, packed, pairs_, sink, partners_reach(pairs_, i0, i2), fetched);
+      prefetch_reach(pairs_, std::min(n, i2 + kForceBlock));
+    }
     const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
     if (scratch.touching.size() < room) {  // grows a few times, then never
       scratch.touching.resize(room + room / 4);

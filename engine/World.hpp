@@ -158,9 +158,8 @@ class World {
   bool skin_used_up(const LargestMoves* known) const;
   bool outside_drum(const Eigen::Vector3d& x, double radius) const;
   // Takes the finder's candidates (scratch_pairs_, scratch_walls_) as the contact lists,
-  // carrying the history over, and fills the per-pair constants.
+  // carrying the history over.
   void adopt_found_lists();
-  void fill_pair_constants();
   // The stages of one step (step()): in one parallel region unless the step builds its lists.
   void run_stages_of_step();
   // Each per-bead stage as run by thread me of a team of team threads (its run of beads,

@@ -66,8 +66,8 @@ void check_force_stage(const RollingResistanceLaw& rolling, int soft_every = 0) 
       const RelativeMotion m = sphere_pair_motion<double>(g, b.v[i], b.v[j], b.w[i], b.w[j]);
       ContactConstants ck = constants_of(b.material[i], b.material[j]);
       unlike += b.material[i] != b.material[j];
-      ck.radius_star = after.constants[k].radius_star;
-      ck.mass_star = after.constants[k].mass_star;
+      ck.radius_star = effective_radius(b.radius[i], b.radius[j]);
+      ck.mass_star = effective_mass(b.mass[i], b.mass[j]);
       ContactHistory h = before.history(k);
       const ContactForces f = evaluate_contact(model, ck, g, m, {b.inv_inertia[i], b.inv_inertia[j]}, 2e-5, h);
       sliding += f.sliding;
