@@ -8,8 +8,11 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <string>
 #include <filesystem>
 #include <random>
 #include <thread>
@@ -36,7 +39,19 @@ pid_t spawn(const std::vector<std::string>& args) {
 }
 
 // Waits for pid; the raw status.
+//
+// A child killed by a signal cannot unregister its OpenMP runtime: LLVM's libomp keeps one
+// registration file per process in /dev/shm, named by pid and uid, and removes it at exit. A
+// later process that is given the same pid finds the file and may abort ("OMP: Error #15:
+// Initializing libomp.so.5, but found unknown library already initialized"; CI hit it once in
+// a sanitized test, after this test's kills had left hundreds of files over many runs). So the
+// killed child's file is removed while the child is still a zombie, whose pid no other process
+// can have, and only then is the child reaped.
 int wait_for(pid_t pid) {
+  siginfo_t info{};
+  while (waitid(P_PID, pid, &info, WEXITED | WNOWAIT) < 0 && errno == EINTR) {}
+  if (info.si_code == CLD_KILLED || info.si_code == CLD_DUMPED)
+    std::remove(("/dev/shm/__KMP_REGISTERED_LIB_" + std::to_string(pid) + "_" + std::to_string(getuid())).c_str());
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   return status;
