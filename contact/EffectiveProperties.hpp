@@ -19,16 +19,23 @@ inline double effective_shear(const Material& a, const Material& b) {
                 2 * (2 - b.poisson_ratio) * (1 + b.poisson_ratio) / b.youngs_modulus_pa);
 }
 
+// x1 x2 / (x1 + x2) of two finite values, for a double or a batch of lanes (contact/Lanes.hpp):
+// R* and m* of two beads, the force stage's pair batches computing them on their lanes.
+template <class T>
+inline T reduced(const T& x1, const T& x2) {
+  return x1 * x2 / (x1 + x2);
+}
+
 // R* = R1 R2 / (R1 + R2); a wall passes infinity and gets R* = R1. m
 inline double effective_radius(double r1, double r2) {
   if (std::isinf(r2)) return r1;
-  return r1 * r2 / (r1 + r2);
+  return reduced(r1, r2);
 }
 
 // m* = m1 m2 / (m1 + m2); a kinematic wall passes infinity and gets m* = m1. kg
 inline double effective_mass(double m1, double m2) {
   if (std::isinf(m2)) return m1;
-  return m1 * m2 / (m1 + m2);
+  return reduced(m1, m2);
 }
 
 // beta = ln(e) / sqrt(ln(e)^2 + pi^2), 1, beta <= 0 (beta = 0 for e = 1)

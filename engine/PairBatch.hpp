@@ -11,6 +11,7 @@
 // damping, spin norm); evaluated one at a time the core waits on each. Lanes run kLanes such
 // chains side by side in SIMD registers.
 #include "contact/ContactModel.hpp"
+#include "contact/EffectiveProperties.hpp"
 #include "contact/SpherePair.hpp"
 #include "engine/BeadState.hpp"
 #include "engine/ContactLists.hpp"
@@ -72,14 +73,14 @@ TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion&
   c.rolling_friction = field(&ContactConstants::rolling_friction);
   c.tangential_stiffness_ratio = field(&ContactConstants::tangential_stiffness_ratio);
   c.sqrt_tangential_stiffness_ratio = field(&ContactConstants::sqrt_tangential_stiffness_ratio);
-  // R* and m* from the two beads (contact/EffectiveProperties.hpp's formulas, the same bits):
-  // two divisions on lanes cost less than streaming 16 bytes per candidate from a table
+  // R* and m* from the two beads (reduced, contact/EffectiveProperties.hpp; beads are never
+  // infinite): two divisions on lanes cost less than streaming 16 bytes per candidate from a table
   // filled at each list build (the 113,021-bead bed 1.04x on 1 thread and 1.08x on 2,
   // drum100 unchanged; docs/performance.md, "Fewer bytes per bead-step").
   const Lanes m1 = lanes([&](int l) { return b.mass[i[l]]; });
   const Lanes m2 = lanes([&](int l) { return b.mass[j[l]]; });
-  c.radius_star = r1 * r2 / (r1 + r2);
-  c.mass_star = m1 * m2 / (m1 + m2);
+  c.radius_star = reduced(r1, r2);
+  c.mass_star = reduced(m1, m2);
   const BodyInertiaOf<Lanes> inertia{lanes([&](int l) { return b.inv_inertia[i[l]]; }),
                                      lanes([&](int l) { return b.inv_inertia[j[l]]; })};
 

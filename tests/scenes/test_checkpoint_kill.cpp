@@ -12,9 +12,9 @@
 
 #include <chrono>
 #include <cstdio>
-#include <string>
 #include <filesystem>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
