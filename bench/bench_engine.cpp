@@ -329,6 +329,8 @@ int run(BenchOptions o) {
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
+  std::map<Key, double> wall;                 // s, the timed steps' wall time
+  std::map<Key, std::int64_t> timed_steps;
   for (int r = 0; r < repeats; ++r)
     for (std::size_t team = 0; team < teams.size(); ++team)
       for (std::size_t c = 0; c < skins.size(); ++c)
@@ -374,6 +376,9 @@ int run(BenchOptions o) {
           d.forces += after.forces - before.forces;
           d.accumulate += after.accumulate - before.accumulate;
           d.observe += after.observe - before.observe;
+          d.team_wait += after.team_wait - before.team_wait;
+          wall[key] += sec;
+          timed_steps[key] += steps;
           pin.reset();
         }
   std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe | skin mm | steps per build |\n", repeats);
@@ -398,6 +403,26 @@ int run(BenchOptions o) {
                     100 * d.accumulate / tot, 100 * d.integrate / tot, 100 * d.observe / tot, skins[c].label.c_str(),
                     per_build);
       }
+  // The teams' waits (World::stage_times().team_wait): per step and thread, and as a share of
+  // the team's thread-time.
+  bool any_team = false;
+  for (const TeamChoice& tc : teams) any_team = any_team || tc.threads > 1;
+  if (any_team) {
+    std::printf("\n| scene | beads | threads | skin mm | waiting on each other, us per thread-step | share of the team's time |\n");
+    std::printf("|---|---|---|---|---|---|\n");
+    for (std::size_t b = 0; b < beds.size(); ++b)
+      for (std::size_t c = 0; c < skins.size(); ++c)
+        for (std::size_t team = 0; team < teams.size(); ++team) {
+          if (teams[team].threads < 2) continue;
+          const Key key{b, static_cast<int>(team), c};
+          const double thread_steps = static_cast<double>(timed_steps[key]) * teams[team].threads;
+          const double thread_seconds = wall[key] * teams[team].threads;
+          std::printf("| %s | %zu | %s | %s | %.2f | %.1f %% |\n", beds[b].scene.name.c_str(),
+                      beds[b].sim->world().beads().size(), teams[team].label().c_str(), skins[c].label.c_str(),
+                      thread_steps > 0 ? 1e6 * stage_sum[key].team_wait / thread_steps : 0.0,
+                      thread_seconds > 0 ? 100 * stage_sum[key].team_wait / thread_seconds : 0.0);
+        }
+  }
   if (beds.size() > 1) {
     std::printf("\n| scene | beads | threads | skin mm | us per bead-step (median) | against %s: median of the rounds' ratios | the rounds' ratios |\n",
                 beds[0].scene.name.c_str());

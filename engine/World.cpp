@@ -181,11 +181,14 @@ void World::run_stages_of_step() {
   forces_done_.reserve(threads);
   const std::uint64_t token = ++stage_token_;  // this step's, for forces_done_
   double t_moved = t0, t_forces = t0, t_kicked = t0, t_accumulated = t0;  // thread 0's clock, s (the move check in t_moved)
+  int team_size = 1;  // (the team the region got)
   const auto stages = [&](int me, int team) {
     // The drift also writes the force stage's copy of the centres, so that the barrier below
     // serves both (one barrier less per step).
     run_moves_[me] = integrate_positions_run(me, team, packed_.data(), time_);
+    const double arrived = omp_get_wtime();  // (a team's waits: StageTimes::team_wait)
 #pragma omp barrier
+    double waited = omp_get_wtime() - arrived;
     LargestMoves moves;  // every thread merges them, in the same order: the same answer
     for (int t = 0; t < team; ++t) moves.merge(run_moves_[t]);
     // (untracked moves, right after a build was asked for: skin_used_up answers yes at once)
@@ -205,13 +208,18 @@ void World::run_stages_of_step() {
     forces_done_.raise(me, token);
     if (me == 0) t_forces = omp_get_wtime();
     VelocityChecks mine = integrate_velocities_run(me, team, KickBeads::SumsComplete);
-    if (me == 0) t_kicked = omp_get_wtime();
+    const double kicked = omp_get_wtime();
+    if (me == 0) t_kicked = kicked;
     forces_done_.wait_below(me, token);
+    waited += omp_get_wtime() - kicked;
     accumulate_run(me, team);
     if (me == 0) t_accumulated = omp_get_wtime();
     mine.merge(integrate_velocities_run(me, team, KickBeads::InSlots));
 #pragma omp critical(tumble_velocity_checks)
     checks.merge(mine);
+    force_scratch_[me].step_wait = waited;
+    force_scratch_[me].step_done = omp_get_wtime();
+    if (me == 0) team_size = team;
   };
   if (threads == 1) {
     stages(0, 1);
@@ -228,6 +236,9 @@ void World::run_stages_of_step() {
     return;
   }
   const double t_end = omp_get_wtime();
+  if (team_size > 1)  // each thread's waits, and its wait for the last one at the region's end
+    for (int t = 0; t < team_size; ++t)
+      times_.team_wait += force_scratch_[t].step_wait + std::max(0.0, t_end - force_scratch_[t].step_done);
   last_max_overlap_ = *std::max_element(run_worst_.begin(), run_worst_.end());
   adopt_checks(checks);
   times_.forces += t_forces - t_moved;

@@ -67,6 +67,10 @@ struct WorldDiagnostics {
 
 struct StageTimes {  // s, wall clock, accumulated
   double integrate = 0, detect = 0, forces = 0, accumulate = 0, observe = 0;
+  // Thread-seconds that a team's threads spent waiting on each other in the steps that built no
+  // lists (the drift's barrier, the slots' writers, the region's end), summed over the team; 0
+  // on one thread. Inside the stages above, not beside them.
+  double team_wait = 0;
 };
 
 class World {
@@ -232,6 +236,7 @@ class World {
     std::vector<int> touching;
     std::vector<Eigen::Vector3d> force, torque;
     double seconds = 0;  // s, in its run's per-bead stages since the last cut of the runs
+    double step_wait = 0, step_done = 0;  // s: its waits in this step's region, and when it was done
   };
   std::vector<ForceScratch> force_scratch_;
   // Adds a per-bead stage's seconds in thread me's run to what the next cut learns from (the

@@ -348,7 +348,8 @@ RunOutcome run_impl(const Scene& scene, const RunOptions& options, const Checkpo
     << " steps, " << sim.revolutions() << " revolutions, " << out.snapshots << " snapshots, " << out.checkpoints
     << " checkpoints, " << d.beads_lost << " beads lost, " << out.wall_seconds << " s wall, "
     << out.particle_steps_per_second / 1e6 << " M particle-steps/s; stages (s): integrate " << st.integrate << ", detect "
-    << st.detect << ", forces " << st.forces << ", accumulate " << st.accumulate << ", observe " << st.observe;
+    << st.detect << ", forces " << st.forces << ", accumulate " << st.accumulate << ", observe " << st.observe
+    << "; threads waiting on each other " << st.team_wait << " thread-s";
   log.line(s.str());
   return out;
 }

@@ -96,3 +96,24 @@ TEST(StepInOneRegion, TheSecondSidesSummedInTheSweepChangeNoBit) {
   ASSERT_TRUE(WorldSettings{}.second_sides_in_sweep);  // the default
   expect_same_bits_with([](World& w) { w.set_second_sides_in_sweep(false); }, true);
 }
+
+// The team's waits (StageTimes::team_wait): none on one thread; on two, more than nothing and
+// less than the team's thread-time in the steps that built no lists (two threads cannot wait
+// on each other longer than they ran).
+TEST(StepInOneRegion, TheTeamsWaitsAreCountedWithinItsThreadTime) {
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    World w = drum_bed_world(3);
+    const double t0 = omp_get_wtime();
+    for (int s = 0; s < 300; ++s) ASSERT_FALSE(w.step());
+    const double wall = omp_get_wtime() - t0;
+    const StageTimes& times = w.stage_times();
+    if (threads == 1) {
+      EXPECT_EQ(times.team_wait, 0.0);
+    } else {
+      EXPECT_GT(times.team_wait, 0.0);
+      EXPECT_LT(times.team_wait, threads * wall);
+    }
+  }
+  omp_set_num_threads(2);
+}
