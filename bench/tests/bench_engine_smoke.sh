@@ -61,6 +61,14 @@ grep -Eq "^\| bench-drum100 \| 2734 \| 1 on cpu ${cpu:-0} \| [0-9.]+ \|" <<<"$ou
 grep -q "speed-up against 1 on cpu ${cpu:-0} (median)" <<<"$out" || fail "no speed-up table against the held thread"
 grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \|$' <<<"$out" ||
   fail "no speed-up row for 2 threads"
+# The team's waits: a row for the 2-thread team only, and the rates table still the only one of 13
+# columns (what bench/peers/run_peers.sh, bench/paper_revolution.sh and bench/engine_table.sh read).
+grep -q "waiting on each other, us per thread-step" <<<"$out" || fail "no table of the team's waits"
+grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" || fail "no waits row for 2 threads"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 on cpu [0-9]+ \| 0\.3 \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" &&
+  fail "a waits row for a team of one"
+rates=$(awk -F'|' 'NF == 15 && /^\| bench-/' <<<"$out" | wc -l)
+[ "$rates" -eq 2 ] || fail "expected the 2 rows of the rates table to be the only ones of 13 columns, got $rates"
 nocpu=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --one-thread-cpus 100000 2>&1)
 rc=$?
 [ "$rc" -eq 2 ] || fail "--one-thread-cpus 100000: exit $rc, expected 2 ($nocpu)"
