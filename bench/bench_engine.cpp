@@ -329,8 +329,7 @@ int run(BenchOptions o) {
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
-  std::map<Key, double> wall;                 // s, the timed steps' wall time
-  std::map<Key, std::int64_t> timed_steps;
+  std::map<Key, double> wall;  // s, the timed steps' wall time
   for (int r = 0; r < repeats; ++r)
     for (std::size_t team = 0; team < teams.size(); ++team)
       for (std::size_t c = 0; c < skins.size(); ++c)
@@ -378,7 +377,6 @@ int run(BenchOptions o) {
           d.observe += after.observe - before.observe;
           d.team_wait += after.team_wait - before.team_wait;
           wall[key] += sec;
-          timed_steps[key] += steps;
           pin.reset();
         }
   std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe | skin mm | steps per build |\n", repeats);
@@ -415,7 +413,7 @@ int run(BenchOptions o) {
         for (std::size_t team = 0; team < teams.size(); ++team) {
           if (teams[team].threads < 2) continue;
           const Key key{b, static_cast<int>(team), c};
-          const double thread_steps = static_cast<double>(timed_steps[key]) * teams[team].threads;
+          const double thread_steps = static_cast<double>(repeats) * steps * teams[team].threads;
           const double thread_seconds = wall[key] * teams[team].threads;
           std::printf("| %s | %zu | %s | %s | %.2f | %.1f %% |\n", beds[b].scene.name.c_str(),
                       beds[b].sim->world().beads().size(), teams[team].label().c_str(), skins[c].label.c_str(),

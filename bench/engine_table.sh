@@ -15,6 +15,6 @@ for item in "${list[@]}"; do
   log=bench/results/engine-$scene-$(date +%Y%m%d-%H%M).txt
   $bench bench/$scene.yaml --steps "$steps" --repeats 3 --threads 1,2 > "$log" 2>&1 \
     || { echo "$scene failed, see $log" >&2; continue; }
-  awk -F'|' 'NF == 15 && /^\| bench-/' "$log"  # the rates table's rows (13 columns)
+  awk -f bench/rates_rows.awk "$log"
   grep -E '^# (peak|bench|.*beads, dt)' "$log" | sed "s/^/$scene /"
 done

@@ -17,7 +17,7 @@ mkdir -p bench/results
 log=bench/results/paper-revolution-$(date +%Y%m%d-%H%M).txt
 start=$(date +%s)
 OMP_NUM_THREADS=$threads $bench bench/paper-bisize-8-0B.yaml --steps 418981 --repeats 1 --threads "$threads" "${skin[@]}" | tee "$log"
-rate=$(awk -F'|' 'NF == 15 && /^\| bench-/ {gsub(/ /,"",$5); print $5}' "$log" | tail -1)  # (the rates table: 13 columns)
+rate=$(awk -v col=5 -f bench/rates_rows.awk "$log" | tail -1)
 awk -v r="$rate" -v t="$threads" -v s="${2:+, skin $2 mm}" -v w="$(( $(date +%s) - start ))" 'BEGIN {
   steps = 120 / 4.7735e-5; ps = steps * 36088; h = ps / (r * 1e6) / 3600;
   printf "# one revolution measured at %.3f M particle-steps/s on %d threads (whole command %d s)%s\n", r, t, w, s;

@@ -78,7 +78,7 @@ for r in $(seq 1 "$runs"); do
     out=$logs/tumble-c$c-r$r.txt
     OMP_NUM_THREADS=$c "${on[@]}" $bench "$tscene" --steps "$steps" --repeats 1 --threads "$c" "${tskin[@]}" > "$out" 2>&1 \
       || { echo "tumble failed, see $out" >&2; tail -5 "$out" >&2; exit 1; }
-    t=$(awk -F'|' 'NF == 15 && /^\| bench-/ {gsub(/ /,"",$5); print $5}' "$out" | tail -1)  # (the rates table: 13 columns)
+    t=$(awk -v col=5 -f bench/rates_rows.awk "$out" | tail -1)
     T[$c]+="$t "
     # B: LIGGGHTS, c MPI ranks
     log=$logs/liggghts-c$c-r$r.log
@@ -93,7 +93,7 @@ for r in $(seq 1 "$runs"); do
 done
 
 median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else printf "%.3f\n", (a[NR/2]+a[NR/2+1])/2}'; }
-beads=$(awk -F'|' 'NF == 15 && /^\| bench-/ {gsub(/ /,"",$3); print $3}' $logs/tumble-c${corelist[0]}-r1.txt | tail -1)
+beads=$(awk -v col=3 -f bench/rates_rows.awk $logs/tumble-c${corelist[0]}-r1.txt | tail -1)
 tset=$(grep -h '^# ' $logs/tumble-c${corelist[0]}-r1.txt | head -1)
 lset=$(grep -h '^SETTLED' $logs/liggghts-c${corelist[0]}-r1.log | head -1)
 res=bench/peers/results/$scene-$(date +%Y-%m-%d)${skin_mm:+-skin$skin_mm}.md

@@ -67,7 +67,7 @@ grep -q "waiting on each other, us per thread-step" <<<"$out" || fail "no table 
 grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" || fail "no waits row for 2 threads"
 grep -Eq '^\| bench-drum100 \| 2734 \| 1 on cpu [0-9]+ \| 0\.3 \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" &&
   fail "a waits row for a team of one"
-rates=$(awk -F'|' 'NF == 15 && /^\| bench-/' <<<"$out" | wc -l)
+rates=$(awk -f "$src/bench/rates_rows.awk" <<<"$out" | wc -l)
 [ "$rates" -eq 2 ] || fail "expected the 2 rows of the rates table to be the only ones of 13 columns, got $rates"
 nocpu=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --one-thread-cpus 100000 2>&1)
 rc=$?
