@@ -118,10 +118,14 @@ void WallCandidateList::assign_touching(const std::vector<Touching>& contacts) {
   const std::size_t m = contacts.size();
   pair.resize(m);
   slots.resize(m);
-  touching.assign(m, 1);
+  touching.assign(m, 0);
   for (std::size_t k = 0; k < m; ++k) {
     pair[k] = contacts[k].pair;
-    slots[k] = contacts[k].slots;
+    // The active slots first, in their order (the order in which a new contact looks for the
+    // history to take over), as the force stage leaves them.
+    slots[k] = {};
+    for (const WallContactSlot& slot : contacts[k].slots)
+      if (slot.active) slots[k][touching[k]++] = slot;
   }
   triangle_start.assign(m + 1, 0);
   triangles.clear();
@@ -158,7 +162,7 @@ void WallCandidateList::rebuild(WallCandidates& found, std::size_t beads) {
       const std::ptrdiff_t b = find_pair(pair, bead_start, old_pair[k]);
       if (b < 0) continue;
       slots[b] = old_slots_[k];
-      touching[b] = 1;
+      touching[b] = old_touching_[k];
     }
   }
 }

@@ -91,7 +91,7 @@ struct WallCandidateList {
   std::vector<int> triangle_start{0};     // mesh triangles near each candidate (CSR)
   std::vector<int> triangles;
   std::vector<std::array<WallContactSlot, kSlots>> slots;
-  std::vector<std::uint8_t> touching;     // any slot active
+  std::vector<std::uint8_t> touching;     // its active slots (0 to kSlots): always the first ones
   std::vector<int> bead_start;            // CSR over beads, size beads + 1
 
   std::size_t size() const { return pair.size(); }

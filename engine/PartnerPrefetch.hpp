@@ -80,4 +80,17 @@ inline void prefetch_reach(const BeadPairList& pairs, std::size_t i1) {
   if (k1 > 0) __builtin_prefetch(pairs.pair.data() + (k1 - 1), 0, 3);
 }
 
+// Requests the active slots of the wall candidates [k0, k1) (the next block's beads'): the
+// force stage reads and rewrites them. They lie in bead order, but a candidate comes every
+// 7 beads or so in the paper's bed, among a dozen other streams, and its first slot's line
+// waited on memory without a request (38 % of add_wall_contacts' samples in the paper's
+// 36,088-bead bed, 19 December).
+inline void prefetch_wall_slots(const WallCandidateList& walls, int k0, int k1) {
+  for (int k = k0; k < k1; ++k)
+    if (const int active = walls.touching[k]) {
+      const WallContactSlot* first = walls.slots[k].data();
+      prefetch_lines<1>(first, first + active);
+    }
+}
+
 }  // namespace tumble

@@ -504,6 +504,7 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
       const std::size_t i2 = std::min(n, i1 + kForceBlock);
       prefetch_partners(b, packed, pairs_, sink, partners_reach(pairs_, i0, i2), fetched);
       prefetch_reach(pairs_, std::min(n, i2 + kForceBlock));
+      prefetch_wall_slots(walls_, wall_start[i1], wall_start[i2]);
     }
     const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
     if (scratch.touching.size() < room) {  // grows a few times, then never
@@ -578,14 +579,16 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
                            walls_.triangle_start[k + 1] - tri0, hits);
     bool any_hit = false;
     for (int h = 0; h < hits.count; ++h) any_hit |= hits.hit[h].overlap > 0;
-    if (!any_hit && !walls_.touching[k]) continue;  // not touching, and no slot to clear
-    // The active slots of the last step (an inactive slot is all default: only active ones
-    // are copied and, where no contact takes their place, reset).
+    // The active slots of the last step: the first touching[k] (an inactive slot is all
+    // default: only active ones are copied and, where no contact takes their place, reset).
+    // Only those are read: a candidate's four slots are five cache lines, and the loads of
+    // the inactive ones' flags waited on memory (38 % of this function's samples on the
+    // paper's 36,088-bead bed, 19 December).
+    const int n_old = walls_.touching[k];
+    if (!any_hit && n_old == 0) continue;  // not touching, and no slot to clear
     auto& slots = walls_.slots[k];
     WallContactSlot old[WallCandidateList::kSlots];
-    int n_old = 0;
-    for (const auto& slot : slots)
-      if (slot.active) old[n_old++] = slot;
+    for (int o = 0; o < n_old; ++o) old[o] = slots[o];
     ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
     c.radius_star = r_i;
     c.mass_star = b.mass[i];
@@ -619,13 +622,12 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
       t_i += f.torque_on_1;
       if (hit.overlap > worst * 2.0 * r_i) worst = hit.overlap / (2.0 * r_i);
     }
-    for (int u = used; u < WallCandidateList::kSlots; ++u)
-      if (slots[u].active) slots[u] = WallContactSlot{};
+    for (int u = used; u < n_old; ++u) slots[u] = WallContactSlot{};
     // A bead touching a peripheral body since the last step has its first contact time (set
     // then, or before): only a new contact reads it (a read that waited on memory in a bed
     // larger than the caches, 17 % of this function's samples).
-    const bool was_touching = walls_.touching[k];
-    walls_.touching[k] = used > 0;
+    const bool was_touching = n_old > 0;
+    walls_.touching[k] = static_cast<std::uint8_t>(used);
     if (used > 0 && !was_touching && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
       b.first_wall_contact_s[i] = now;
   }
@@ -833,7 +835,7 @@ WorldDiagnostics World::diagnostics() const {
     ++d.bead_contacts;
     if (b.cls[pairs_.pair[k].first] != b.cls[pairs_.pair[k].second]) ++d.unlike_contacts;
   }
-  for (std::size_t k = 0; k < walls_.size(); ++k) d.wall_contacts += walls_.touching[k];
+  for (std::size_t k = 0; k < walls_.size(); ++k) d.wall_contacts += walls_.touching[k] > 0;
   d.max_overlap_ratio = last_max_overlap_;
   d.beads_lost = static_cast<std::int64_t>(lost_ids_.size());
   d.rebuilds = rebuilds_;

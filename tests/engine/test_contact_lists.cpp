@@ -87,3 +87,32 @@ TEST_F(ThreadCount, WallCandidateOffsetsAreTheSerialCounts) {
     EXPECT_EQ(list.bead_start, ref.first_start) << threads << " threads";
   }
 }
+
+TEST(WallCandidateSlots, AssignedContactsKeepTheirActiveSlotsFirstAndCountThem) {
+  // The force stage reads only a candidate's first touching[k] slots, so a list assigned from
+  // saved contacts (a checkpoint, a bead reorder) puts the active slots first, in their order.
+  WallContactSlot a, b;
+  a.active = b.active = true;
+  a.normal = {1, 0, 0};
+  b.normal = {0, 1, 0};
+  WallCandidateList::Touching c{{3, 1}, {}};
+  c.slots[1] = a;
+  c.slots[3] = b;
+  WallCandidateList list;
+  list.assign_touching({c});
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_EQ(list.touching[0], 2);
+  EXPECT_EQ(list.slots[0][0].normal, a.normal);
+  EXPECT_EQ(list.slots[0][1].normal, b.normal);
+  EXPECT_FALSE(list.slots[0][2].active);
+  EXPECT_FALSE(list.slots[0][3].active);
+  // and a rebuild that finds the candidate again carries the count with the slots
+  WallCandidates found;
+  found.pair = {{2, 0}, {3, 1}};
+  found.triangle_start.assign(3, 0);
+  list.rebuild(found, 5);
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list.touching[0], 0);
+  EXPECT_EQ(list.touching[1], 2);
+  EXPECT_EQ(list.slots[1][1].normal, b.normal);
+}

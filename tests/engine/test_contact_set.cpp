@@ -84,9 +84,17 @@ TEST_P(ContactSet, EqualsBruteForceOn2000MovingBeadsAtEveryStep) {
     ASSERT_EQ(found, expected) << "step " << s;
     std::multiset<int> found_walls;
     const auto& wl = w.wall_candidates();
-    for (std::size_t k = 0; k < wl.size(); ++k)
-      for (const auto& slot : wl.slots[k])
-        if (slot.active) found_walls.insert(wl.pair[k].first);
+    for (std::size_t k = 0; k < wl.size(); ++k) {
+      int active = 0;
+      for (int u = 0; u < WallCandidateList::kSlots; ++u)
+        if (wl.slots[k][u].active) {
+          found_walls.insert(wl.pair[k].first);
+          // the force stage reads only the first touching[k] slots: the active ones are those
+          ASSERT_EQ(u, active) << "step " << s << ", candidate " << k;
+          ++active;
+        }
+      ASSERT_EQ(wl.touching[k], active) << "step " << s << ", candidate " << k;
+    }
     ASSERT_EQ(found_walls, brute_force_box(b, a)) << "step " << s;
     checked_pairs += static_cast<std::int64_t>(expected.size());
     checked_walls += static_cast<std::int64_t>(found_walls.size());

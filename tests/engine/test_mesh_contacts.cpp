@@ -61,6 +61,7 @@ TEST(MeshContacts, BeadInBoxCornerGetsThreeContacts) {
   int slots = 0;
   for (const auto& s : w.wall_candidates().slots[0]) slots += s.active;
   EXPECT_EQ(slots, 3);
+  EXPECT_EQ(w.wall_candidates().touching[0], 3);  // the count of its active slots
   const Eigen::Vector3d f = w.beads().force[0];
   EXPECT_LT(f.x(), 0);
   EXPECT_NEAR(f.x(), f.y(), 1e-12);
