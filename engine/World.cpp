@@ -494,6 +494,7 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   const auto [first_block, last_block] = runs_.blocks(me);
   const double run_start = omp_get_wtime();
   const bool prefetch = settings_.prefetch_partners;
+  std::size_t slots_end = std::min(n, first_block * kForceBlock);  // one past its last bead in slots
   std::size_t fetched = first_block * kForceBlock;  // second beads' lines requested up to here
   for (std::size_t block = first_block; block < last_block; ++block) {
     const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
@@ -542,6 +543,7 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
       // Its second sides: summed in b.force[i] and b.torque[i] by now, or in its slots.
       const bool direct = sink.direct(static_cast<int>(i));
       in_slots[i] = !direct;
+      slots_end = direct ? slots_end : i + 1;
       if (direct) {
         b.force[i] = (f_i + b.force[i]) + b.mass[i] * gravity;
         b.torque[i] = t_i + b.torque[i];
@@ -551,8 +553,17 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
       }
     }
   }
+  scratch.run_first = std::min(n, first_block * kForceBlock);
+  scratch.run_last = std::min(n, last_block * kForceBlock);
+  scratch.slots_end = slots_end;
   add_run_seconds(me, omp_get_wtime() - run_start);
   return worst;
+}
+
+std::size_t World::slots_end(int me, std::size_t first, std::size_t last) const {
+  if (static_cast<std::size_t>(me) >= force_scratch_.size()) return last;
+  const ForceScratch& s = force_scratch_[me];
+  return s.run_first == first && s.run_last == last ? std::min(last, s.slots_end) : last;
 }
 
 template <class Rolling, class Cohesion>
@@ -649,7 +660,11 @@ void World::accumulate_run(int me, int team) {
   auto& b = beads_;
   const double start = omp_get_wtime();
   const Eigen::Vector3d g = settings_.gravity_m_s2;
-  const auto [first, last] = runs_.beads(me, team, b.size());
+  // (The beads summed from slots lie near the run's start, below slots_end: two threads' runs
+  // of the paper's bed hold 0 and 461 of 18,000 beads each, and the scan of the rest cost
+  // 19 us a step on the thread without any, in the path after the wait for the threads below.)
+  const auto [first, run_last] = runs_.beads(me, team, b.size());
+  const std::size_t last = slots_end(me, first, run_last);
   const int* second_start = pairs_.second_start.data();
   const int* slot_pair = pairs_.slot_pair.data();
   const std::uint8_t* touching = pairs_.touching.data();
@@ -691,7 +706,9 @@ World::VelocityChecks World::integrate_velocities_run(int me, int team, KickBead
   const Containment& box = settings_.containment;
   VelocityChecks checks;
   const double start = omp_get_wtime();
-  const auto [first, last] = runs_.beads(me, team, b.size());
+  const auto [first, run_last] = runs_.beads(me, team, b.size());
+  // (Those summed from slots lie below slots_end, as in accumulate_run.)
+  const std::size_t last = which == KickBeads::InSlots ? slots_end(me, first, run_last) : run_last;
   const HalfKick kick(b, h);
   const Eigen::Vector3d* x = b.x.data();
   const Eigen::Vector3d* v = b.v.data();

@@ -237,7 +237,14 @@ class World {
     std::vector<Eigen::Vector3d> force, torque;
     double seconds = 0;  // s, in its run's per-bead stages since the last cut of the runs
     double step_wait = 0, step_done = 0;  // s: its waits in this step's region, and when it was done
+    // Its last force stage's run of beads [run_first, run_last), and one past the last of them
+    // whose sums are in slots (run_first if none): the stages that finish those beads scan no
+    // further (slots_end()).
+    std::size_t run_first = 0, run_last = 0, slots_end = 0;
   };
+  // The end of the beads [first, last) that thread me must look at for beads summed from
+  // slots: its last force stage's slots_end when that stage had this run, else last.
+  std::size_t slots_end(int me, std::size_t first, std::size_t last) const;
   std::vector<ForceScratch> force_scratch_;
   // Adds a per-bead stage's seconds in thread me's run to what the next cut learns from (the
   // drift, the force stage, the accumulation and the closing kick: every stage cut by runs_).
