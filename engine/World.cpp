@@ -494,7 +494,8 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   const auto [first_block, last_block] = runs_.blocks(me);
   const double run_start = omp_get_wtime();
   const bool prefetch = settings_.prefetch_partners;
-  std::size_t slots_end = std::min(n, first_block * kForceBlock);  // one past its last bead in slots
+  const std::size_t run_begin = std::min(n, first_block * kForceBlock), run_end = std::min(n, last_block * kForceBlock);
+  std::size_t slots_end = run_begin;  // one past its last bead in slots
   std::size_t fetched = first_block * kForceBlock;  // second beads' lines requested up to here
   for (std::size_t block = first_block; block < last_block; ++block) {
     const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
@@ -553,8 +554,8 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
       }
     }
   }
-  scratch.run_first = std::min(n, first_block * kForceBlock);
-  scratch.run_last = std::min(n, last_block * kForceBlock);
+  scratch.run_first = run_begin;
+  scratch.run_last = run_end;
   scratch.slots_end = slots_end;
   add_run_seconds(me, omp_get_wtime() - run_start);
   return worst;
@@ -563,7 +564,7 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
 std::size_t World::slots_end(int me, std::size_t first, std::size_t last) const {
   if (static_cast<std::size_t>(me) >= force_scratch_.size()) return last;
   const ForceScratch& s = force_scratch_[me];
-  return s.run_first == first && s.run_last == last ? std::min(last, s.slots_end) : last;
+  return s.run_first == first && s.run_last == last ? s.slots_end : last;  // (slots_end <= run_last)
 }
 
 template <class Rolling, class Cohesion>
