@@ -15,6 +15,7 @@
 #include "contact/SpherePair.hpp"
 #include "engine/BeadState.hpp"
 #include "engine/ContactLists.hpp"
+#include "engine/LaneConstants.hpp"
 #include "engine/PackedPosition.hpp"
 #include "engine/SecondSideSink.hpp"
 
@@ -54,25 +55,10 @@ TUMBLE_INLINE double evaluate_pair_batch(const Rolling& rolling, const Cohesion&
   const ContactGeometryOf<Lanes> g = sphere_pair_geometry<Lanes>(centre(i), centre(j), r1, r2);
   const RelativeMotionOf<Lanes> m = sphere_pair_motion<Lanes>(g, vec(b.v, i), vec(b.v, j), vec(b.w, i), vec(b.w, j));
 
-  // The material-pair constants; one broadcast when every lane has the same pair (a bed of
-  // one material, or a batch of like pairs).
+  // The material-pair constants (engine/LaneConstants.hpp).
   const ContactConstants* pc[kLanes];
-  bool one_pair = true;
-  for (int l = 0; l < kLanes; ++l) {
-    pc[l] = &coefficients(b.material[i[l]], b.material[j[l]]);
-    one_pair &= pc[l] == pc[0];
-  }
-  const auto field = [&](double ContactConstants::*member) {
-    return one_pair ? Lanes(pc[0]->*member) : lanes([&](int l) { return pc[l]->*member; });
-  };
-  ContactConstantsOf<Lanes> c;
-  c.youngs_star = field(&ContactConstants::youngs_star);
-  c.shear_star = field(&ContactConstants::shear_star);
-  c.beta = field(&ContactConstants::beta);
-  c.sliding_friction = field(&ContactConstants::sliding_friction);
-  c.rolling_friction = field(&ContactConstants::rolling_friction);
-  c.tangential_stiffness_ratio = field(&ContactConstants::tangential_stiffness_ratio);
-  c.sqrt_tangential_stiffness_ratio = field(&ContactConstants::sqrt_tangential_stiffness_ratio);
+  for (int l = 0; l < kLanes; ++l) pc[l] = &coefficients(b.material[i[l]], b.material[j[l]]);
+  ContactConstantsOf<Lanes> c = lane_constants(pc);
   // R* and m* from the two beads (reduced, contact/EffectiveProperties.hpp; beads are never
   // infinite): two divisions on lanes cost less than streaming 16 bytes per candidate from a table
   // filled at each list build (the 113,021-bead bed 1.04x on 1 thread and 1.08x on 2,

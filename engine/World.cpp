@@ -531,7 +531,23 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
       worst = std::max(worst, evaluate_pair_batch(rolling, cohesion, options, dt, b, packed, pairs_, sink,
                                                   coefficients_of, touching + q, std::min(kLanes, count - q),
                                                   scratch.force.data() + q, scratch.torque.data() + q));
-    int q = 0;
+    // The block's wall contacts: found and queued bead by bead, then through the laws kLanes
+    // at a time (engine/WallBatch.hpp).
+    const std::size_t wall_room = WallCandidateList::kSlots * static_cast<std::size_t>(wall_start[i1] - wall_start[i0]);
+    scratch.walls.clear(wall_room);
+    if (scratch.wall_force.size() < wall_room) {  // grows a few times, then never
+      scratch.wall_force.resize(wall_room + wall_room / 4);
+      scratch.wall_torque.resize(wall_room + wall_room / 4);
+    }
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (wall_start[i] != wall_start[i + 1])  // (most beads have no wall candidate: no call, no frame)
+        worst = std::max(worst, queue_wall_contacts(wall_spin, i, scratch.walls));
+      scratch.wall_end[i - i0] = scratch.walls.size();
+    }
+    for (int w = 0; w < scratch.walls.size(); w += kLanes)
+      evaluate_wall_batch(rolling, cohesion, options, dt, scratch.walls, w, std::min(kLanes, scratch.walls.size() - w),
+                          scratch.wall_force.data() + w, scratch.wall_torque.data() + w);
+    int q = 0, w = 0;
     for (std::size_t i = i0; i < i1; ++i) {
       Eigen::Vector3d f_i = Eigen::Vector3d::Zero(), t_i = Eigen::Vector3d::Zero();
       // Bead i's touching pairs: those among its candidates [first_start[i], first_start[i+1]).
@@ -539,8 +555,10 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
         f_i += scratch.force[q];
         t_i += scratch.torque[q];
       }
-      if (wall_start[i] != wall_start[i + 1])  // (most beads have no wall candidate: no call, no frame)
-        worst = std::max(worst, add_wall_contacts(rolling, cohesion, wall_spin, i, f_i, t_i));
+      for (const int w_end = scratch.wall_end[i - i0]; w < w_end; ++w) {  // then its wall contacts, in order
+        f_i += scratch.wall_force[w];
+        t_i += scratch.wall_torque[w];
+      }
       // Its second sides: summed in b.force[i] and b.torque[i] by now, or in its slots.
       const bool direct = sink.direct(static_cast<int>(i));
       in_slots[i] = !direct;
@@ -567,15 +585,11 @@ std::size_t World::slots_end(int me, std::size_t first, std::size_t last) const 
   return s.run_first == first && s.run_last == last ? s.slots_end : last;  // (slots_end <= run_last)
 }
 
-template <class Rolling, class Cohesion>
-double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, const Eigen::Vector3d& wall_spin,
-                                std::size_t i, Eigen::Vector3d& f_i, Eigen::Vector3d& t_i) {
-  // Bead i's wall candidates, one contact at a time (a bead touches few walls), added to its
-  // force and torque; returns the largest overlap over the diameter. wall_spin: the drum's
-  // angular velocity, rad/s (found once per step by the caller).
-  const double dt = settings_.time_step_s;
+double World::queue_wall_contacts(const Eigen::Vector3d& wall_spin, std::size_t i, WallLawQueue& queue) {
+  // Bead i's wall candidates, one at a time (a bead touches few walls): each contact's slot
+  // (and the history it takes over) and its relative motion, queued for the laws. wall_spin:
+  // the drum's angular velocity, rad/s (found once per step by the caller).
   auto& b = beads_;
-  const LawOptions& options = settings_.model.options;
   const double now = time_;
   double worst = 0;
   // The centre and radius from the force stage's copy (the same values; in the cache, as the
@@ -601,9 +615,7 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
     auto& slots = walls_.slots[k];
     WallContactSlot old[WallCandidateList::kSlots];
     for (int o = 0; o < n_old; ++o) old[o] = slots[o];
-    ContactConstants c = coefficients(b.material[i], wall_bodies_[body].material);
-    c.radius_star = r_i;
-    c.mass_star = b.mass[i];
+    const ContactConstants* c = &coefficients(b.material[i], wall_bodies_[body].material);
     int used = 0;
     for (int h = 0; h < hits.count && used < WallCandidateList::kSlots; ++h) {
       if (!(hits.hit[h].overlap > 0)) continue;
@@ -628,10 +640,7 @@ double World::add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion
       const Eigen::Vector3d wall_velocity = wall_spin.cross(hit.point);
       m.velocity = b.v[i] + b.w[i].cross(-g.arm1 * g.normal) - wall_velocity;
       m.spin = b.w[i] - wall_spin;
-      const ContactForces f =
-          evaluate_contact_laws<double>(rolling, cohesion, options, c, g, m, {b.inv_inertia[i], 0.0}, dt, slot.history);
-      f_i += f.force_on_1;
-      t_i += f.torque_on_1;
+      queue.push(c, r_i, b.mass[i], b.inv_inertia[i], g, m, &slot.history);
       if (hit.overlap > worst * 2.0 * r_i) worst = hit.overlap / (2.0 * r_i);
     }
     for (int u = used; u < n_old; ++u) slots[u] = WallContactSlot{};

@@ -22,6 +22,7 @@
 #include "engine/DrumMotion.hpp"
 #include "engine/LargestMoves.hpp"
 #include "engine/ThreadRuns.hpp"
+#include "engine/WallBatch.hpp"
 #include "engine/PackedPosition.hpp"
 #include "engine/RunFlags.hpp"
 #include "engine/WorldSettings.hpp"
@@ -196,9 +197,9 @@ class World {
   void adopt_checks(const VelocityChecks& checks);
   // Cuts runs_ for a team of threads, unless it is cut for them and the present lists.
   void cut_thread_runs(int threads);
-  template <class Rolling, class Cohesion>
-  double add_wall_contacts(const Rolling& rolling, const Cohesion& cohesion, const Eigen::Vector3d& wall_spin,
-                           std::size_t i, Eigen::Vector3d& f_i, Eigen::Vector3d& t_i);
+  // Bead i's wall contacts found and queued for the laws (engine/WallBatch.hpp); returns the
+  // largest overlap over the diameter.
+  double queue_wall_contacts(const Eigen::Vector3d& wall_spin, std::size_t i, WallLawQueue& queue);
   void remove_lost_beads(const std::vector<std::uint8_t>& keep);
 
   WorldSettings settings_;
@@ -232,9 +233,15 @@ class World {
   StageTimes times_;
   // Per thread, the force stage's block buffers (touching pairs of a block of beads and their
   // results on the first bead); they only grow.
+  static constexpr std::size_t kForceBlock = 64;  // beads per block of the force stage
   struct alignas(64) ForceScratch {  // a cache line each: each thread writes its own at once
     std::vector<int> touching;
     std::vector<Eigen::Vector3d> force, torque;
+    // A block's wall contacts queued for the laws, their forces and torques on the beads, and
+    // per bead of the block one past its last one.
+    WallLawQueue walls;
+    std::vector<Eigen::Vector3d> wall_force, wall_torque;
+    int wall_end[kForceBlock] = {};
     double seconds = 0;  // s, in its run's per-bead stages since the last cut of the runs
     double step_wait = 0, step_done = 0;  // s: its waits in this step's region, and when it was done
     // Its last force stage's run of beads [run_first, run_last), and one past the last of them
@@ -249,7 +256,6 @@ class World {
   // Adds a per-bead stage's seconds in thread me's run to what the next cut learns from (the
   // drift, the force stage, the accumulation and the closing kick: every stage cut by runs_).
   void add_run_seconds(int me, double seconds);
-  static constexpr std::size_t kForceBlock = 64;  // beads per block of the force stage
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
   std::vector<LargestMoves> run_moves_;  // run_stages_of_step(): each thread's two largest moves
