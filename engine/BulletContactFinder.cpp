@@ -39,13 +39,6 @@ constexpr int kWallGroup = 2;
 // finds lets the next rebuilds skip the bead (see rebuild).
 constexpr double kLookAhead = 8.0;
 
-// A bound of how far any point within `reach` of the body frame's origin moved when the body
-// went from pose a to pose b, m: |(R_b - R_a) p + t_b - t_a| <= |R_b - R_a| reach + |t_b - t_a|,
-// with the Frobenius norm (at least the spectral one, and free of cancellation at small angles).
-double largest_point_move(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double reach) {
-  return (b.linear() - a.linear()).norm() * reach + (b.translation() - a.translation()).norm();
-}
-
 struct ProxyTag {
   bool wall = false;
   int index = 0;
@@ -64,10 +57,6 @@ struct Wall {
   Eigen::Isometry3d body_to_world = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_to_body = Eigen::Isometry3d::Identity();
   double reach = 0;
-  // Clearance bookkeeping (see rebuild): where the body was at the last list build, and a
-  // bound of the path its points have moved over all list builds, m.
-  Eigen::Isometry3d at_rebuild = Eigen::Isometry3d::Identity();
-  double travel = 0;
   bool exact_hull = false;  // a closed convex hull, its prisms oriented outwards
 };
 
@@ -220,22 +209,24 @@ struct BulletContactFinder::Impl {
     std::vector<std::pair<int, int>> pair;
     std::vector<int> triangle_end;
     std::vector<int> triangles;
+    WallQueries queries;
   };
   std::vector<WallPart> parts;
   std::vector<std::size_t> pair_offset, triangle_offset;  // per thread, where its part starts
   CellGridPairFinder grid;
-  // Per (bead, wall body): a lower bound of the distance from the bead's centre to the body at
-  // an earlier list build, plus the bead's and the body's travel then, m (see rebuild).
-  std::vector<double> clearance;
-  std::vector<double> bead_travel;             // per bead: the sum of its moves between list builds, m
-  std::vector<Eigen::Vector3d> x_at_rebuild;   // per bead: its centre at the last list build
+  // Per (bead, wall body), from the last query that looked beyond the reach (see rebuild):
+  // where the bead's centre was in the body's frame, and a lower bound of its distance from
+  // the body's surface then, m (-infinity: none known).
+  struct Clearance {
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    double distance = -std::numeric_limits<double>::infinity();
+  };
+  std::vector<Clearance> clearance;
   std::vector<double> reach;                   // per bead: radius + its own skin (per-bead skins), m
   std::vector<std::pair<btVector3, btVector3>> wall_boxes;
 
   // Whether the clearance bookkeeping describes these n beads (else it starts afresh).
-  bool clearances_known(std::size_t n) const {
-    return x_at_rebuild.size() == n && bead_travel.size() == n && clearance.size() == n * walls.size();
-  }
+  bool clearances_known(std::size_t n) const { return clearance.size() == n * walls.size(); }
   void drop_bead_proxies() {
     for (auto* p : bead_proxies) broadphase.destroyProxy(p, &dispatcher);
     bead_proxies.clear();
@@ -312,6 +303,15 @@ int BulletContactFinder::wall_count() const { return static_cast<int>(impl_->wal
 double BulletContactFinder::wall_reach(int body) const { return impl_->walls[body]->reach; }
 bool BulletContactFinder::exact_hull(int body) const { return impl_->walls[body]->exact_hull; }
 
+BulletContactFinder::WallQueries BulletContactFinder::last_wall_queries() const {
+  WallQueries all;
+  for (const auto& part : impl_->parts) {
+    all.skipped += part.queries.skipped;
+    all.run += part.queries.run;
+  }
+  return all;
+}
+
 void BulletContactFinder::set_wall_transform(int body, const Eigen::Isometry3d& body_to_world) {
   Wall& w = *impl_->walls[body];
   w.body_to_world = body_to_world;
@@ -326,8 +326,6 @@ void BulletContactFinder::set_skin(double skin_m) {
 void BulletContactFinder::reset_beads() {
   impl_->drop_bead_proxies();
   impl_->clearance.clear();  // bead indices change: no bound is known
-  impl_->bead_travel.clear();
-  impl_->x_at_rebuild.clear();
 }
 
 void BulletContactFinder::permute_beads(const std::vector<int>& order) {
@@ -338,18 +336,13 @@ void BulletContactFinder::permute_beads(const std::vector<int>& order) {
     return;
   }
   m.drop_bead_proxies();
-  std::vector<double> clearance(n * bodies), travel(n);
-  std::vector<Eigen::Vector3d> x(n);
+  std::vector<Impl::Clearance> clearance(n * bodies);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t old = static_cast<std::size_t>(order[k]);
     std::copy_n(m.clearance.begin() + static_cast<std::ptrdiff_t>(old * bodies), bodies,
                 clearance.begin() + static_cast<std::ptrdiff_t>(k * bodies));
-    travel[k] = m.bead_travel[old];
-    x[k] = m.x_at_rebuild[old];
   }
   m.clearance.swap(clearance);
-  m.bead_travel.swap(travel);
-  m.x_at_rebuild.swap(x);
 }
 
 void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& bead_radius,
@@ -430,51 +423,44 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
   // run of the candidates (beads, for the grid), and the buffers are joined in thread order,
   // so the lists come out sorted by (bead, body) whatever the thread count.
   // Clearance: a query that looks further than the reach leaves a lower bound of the distance
-  // from the bead's centre to the body. Since then the distance has shrunk by at most the
-  // bead's travel (the sum of its moves between list builds bounds its displacement) plus the
-  // body's (the most any of its points moved). While the bound minus both travels stays above
-  // the reach, nothing of the body is within the skin and the query is skipped: the lists are
-  // those every query would give. A bead of the resting bed moves microns per build, so most
-  // are not queried again for many builds.
+  // from the bead's centre to the body's surface, and where the centre was in the body's
+  // frame. The body is rigid, so in its frame the surface stands still, and the distance has
+  // shrunk since by at most how far the centre has moved in that frame (the distance to a
+  // fixed surface changes no faster than the point). While the bound minus that move stays
+  // above the reach, nothing of the body is within the skin and the query is skipped: the
+  // lists are those every query would give. A bead carried round with the drum barely moves
+  // in the shell's and the end panels' frames, so most are not queried again for many builds.
+  // (Until 20 December the bound subtracted the bead's path in the lab plus the most any
+  // point of the body had moved since: a drum turning at 10 rpm used up the look-ahead within
+  // a few dozen builds, and the queries were 43 % of drum100's list build.)
   const std::size_t bodies = m.walls.size();
-  if (!m.clearances_known(n)) {
-    m.x_at_rebuild = x;
-    m.bead_travel.assign(n, 0.0);
-    m.clearance.assign(n * bodies, -std::numeric_limits<double>::infinity());
-  } else {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      m.bead_travel[i] += (x[i] - m.x_at_rebuild[i]).norm();
-      m.x_at_rebuild[i] = x[i];
-    }
-  }
-  for (auto& w : m.walls) {
-    w->travel += largest_point_move(w->at_rebuild, w->body_to_world, w->reach);
-    w->at_rebuild = w->body_to_world;
-  }
+  if (!m.clearances_known(n)) m.clearance.assign(n * bodies, Impl::Clearance{});
   // Keeps (bead, body) with its triangles appended to part.triangles, or drops it.
   const auto narrow = [&](int bead, int body, Impl::WallPart& part) {
     const Wall& w = *m.walls[body];
-    double& clear = m.clearance[static_cast<std::size_t>(bead) * bodies + body];
+    Impl::Clearance& clear = m.clearance[static_cast<std::size_t>(bead) * bodies + body];
     const double reach = radius[bead] + skin;
-    const double travel = m.bead_travel[bead] + w.travel;
-    if (clear - travel > reach) return;
+    const Eigen::Vector3d p = transformed(w.world_to_body, x[bead]);
+    if (clear.distance - (p - clear.at).norm() > reach) {
+      ++part.queries.skipped;
+      return;
+    }
+    ++part.queries.run;
     bool keep = false;
     if (w.shape == WallShape::ConvexHull) {
       WallHits hits;
       const double look_gap = skin + kLookAhead * skin;
-      gjk_contact(w, transformed(w.world_to_body, x[bead]), radius[bead], look_gap, hits);  // Bullet finds the candidates
+      gjk_contact(w, p, radius[bead], look_gap, hits);  // Bullet finds the candidates
       const double centre_distance = hits.count > 0 ? radius[bead] - hits.hit[0].overlap : radius[bead] + look_gap;
-      clear = 0.999 * centre_distance + travel;
+      clear = {p, 0.999 * centre_distance};
       keep = hits.count > 0 && -hits.hit[0].overlap < skin;
     } else {
-      const Eigen::Vector3d p = transformed(w.world_to_body, x[bead]);
       const double look = reach + kLookAhead * skin;
       NearTriangleList near(w.mesh, w.prisms.data(), p, reach, part.triangles);
       const btVector3 e(look, look, look);
       static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
       // Nothing within the query box (an AABB of half-width look): at least look away.
-      clear = 0.999 * std::min(look, std::sqrt(near.min_distance2)) + travel;
+      clear = {p, 0.999 * std::min(look, std::sqrt(near.min_distance2))};
       keep = near.added > 0;
     }
     if (!keep) return;
@@ -484,7 +470,10 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
 #pragma omp parallel
   {
 #pragma omp single
-    if (static_cast<int>(m.parts.size()) < omp_get_num_threads()) m.parts.resize(omp_get_num_threads());
+    {
+      if (static_cast<int>(m.parts.size()) < omp_get_num_threads()) m.parts.resize(omp_get_num_threads());
+      for (auto& p : m.parts) p.queries = {};  // (a smaller team than before leaves parts unused)
+    }
     Impl::WallPart& part = m.parts[omp_get_thread_num()];
     part.pair.clear();
     part.triangle_end.clear();

@@ -97,6 +97,11 @@ class BulletContactFinder {
   void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius,
                std::vector<std::pair<int, int>>& bead_pairs, WallCandidates& walls,
                const std::vector<double>* bead_skin = nullptr);
+  // The last rebuild's bead-wall queries: those its clearances skipped, and those it ran.
+  struct WallQueries {
+    std::size_t skipped = 0, run = 0;
+  };
+  WallQueries last_wall_queries() const;
   // Drops all bead proxies (after beads were removed); the next rebuild recreates them.
   void reset_beads();
   // A new skin (m, > 0) for the next rebuilds; the present lists stay as they are, and the

@@ -206,6 +206,72 @@ TEST(PairFinders, WallCandidatesAndTheirTrianglesDoNotDependOnTheThreadCount) {
   }
 }
 
+// Rebuilds `kept` at these positions with every wall at pose, and checks its lists against
+// those of a fresh finder (no clearance known); returns the fresh finder's wall candidates.
+template <class AddWalls>
+WallCandidates expect_lists_of_a_fresh_finder(BulletContactFinder& kept, const ContactFinderSettings& s,
+                                              AddWalls&& add_walls, const Eigen::Isometry3d& pose,
+                                              const std::vector<Eigen::Vector3d>& x, const std::vector<double>& r,
+                                              int build) {
+  BulletContactFinder fresh(s);
+  add_walls(fresh);
+  for (int b = 0; b < kept.wall_count(); ++b) {
+    kept.set_wall_transform(b, pose);
+    fresh.set_wall_transform(b, pose);
+  }
+  std::vector<std::pair<int, int>> pairs_kept, pairs_fresh;
+  WallCandidates walls_kept, walls_fresh;
+  kept.rebuild(x, r, pairs_kept, walls_kept);
+  fresh.rebuild(x, r, pairs_fresh, walls_fresh);
+  EXPECT_EQ(fresh.last_wall_queries().skipped, 0u);
+  EXPECT_EQ(walls_kept.pair, walls_fresh.pair) << "build " << build;
+  EXPECT_EQ(walls_kept.triangles, walls_fresh.triangles) << "build " << build;
+  EXPECT_EQ(walls_kept.triangle_start, walls_fresh.triangle_start) << "build " << build;
+  EXPECT_EQ(pairs_kept, pairs_fresh) << "build " << build;
+  return walls_fresh;
+}
+
+TEST(PairFinders, BeadsCarriedRoundWithTheWallsAreNotQueriedAgain) {
+  // A clearance holds in the wall body's own frame: a bead turning with the drum keeps its
+  // distance to the shell and the baffle, however far both travel in the lab. So after the
+  // first build only the beads within the look-ahead of a wall are queried again, even at
+  // 0.3 rad (6 mm at the shell) a build; a bound counted in the lab (the bead's path plus the
+  // most any wall point moved) would query every bead in every build. The lists still equal
+  // a fresh finder's, and beads that then move in the drum's frame are queried again.
+  std::vector<Eigen::Vector3d> x0;
+  std::vector<double> r;
+  random_cloud(13, x0, r);
+  ContactFinderSettings s;
+  s.bead_pairs = BeadPairMethod::CellGrid;
+  s.skin_m = 3e-4;
+  const TriangleMesh shell = cylinder_mesh(0.03, 0.012, 64), plate = plate_mesh(1e-3, 0.015, 0.005);
+  const auto add_walls = [&](BulletContactFinder& f) {
+    f.add_wall(shell, WallShape::TriangleMesh);
+    f.add_wall(plate, WallShape::ConvexHull);
+  };
+  BulletContactFinder kept(s);
+  add_walls(kept);
+  std::vector<BulletContactFinder::WallQueries> queries;
+  for (int build = 0; build < 6; ++build) {
+    // (from build 4 on, every bead also moves 3 mm along z in the drum's frame: beyond the
+    // look-ahead of 8 skins)
+    const Eigen::Isometry3d pose(Eigen::AngleAxisd(0.3 * build, Eigen::Vector3d::UnitZ()));
+    std::vector<Eigen::Vector3d> x = x0;
+    for (auto& p : x) p = pose * (p + Eigen::Vector3d(0, 0, build >= 4 ? 3e-3 : 0));
+    const WallCandidates walls = expect_lists_of_a_fresh_finder(kept, s, add_walls, pose, x, r, build);
+    queries.push_back(kept.last_wall_queries());
+    ASSERT_GT(walls.pair.size(), 50u);
+  }
+  EXPECT_EQ(queries[0].skipped, 0u);  // nothing known yet
+  EXPECT_GT(queries[0].run, 3000u);   // every bead against the shell, and those near the plate
+  for (int build = 1; build < 4; ++build) {
+    SCOPED_TRACE("build " + std::to_string(build));
+    EXPECT_GT(queries[build].skipped, 5 * queries[build].run);
+    EXPECT_EQ(queries[build].run, queries[1].run);  // the same beads near the walls every build
+  }
+  EXPECT_GT(queries[4].run, 2 * queries[3].run);  // moved 3 mm (10 skins) in the drum's frame
+}
+
 TEST(PairFinders, WallClearancesGiveTheListsOfAFreshFinderWhileBeadsAndWallsMoveFar) {
   // A finder kept over many list builds skips the wall queries that its clearances rule out.
   // The skip must never change the lists: after each build they equal those of a fresh
@@ -236,7 +302,6 @@ TEST(PairFinders, WallClearancesGiveTheListsOfAFreshFinderWhileBeadsAndWallsMove
     const double angle = 0.02 * build;  // the walls turn about the z axis through (4, 0) mm
     Eigen::Isometry3d pose = Eigen::Translation3d(0.004, 0, 0) * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()) *
                              Eigen::Translation3d(-0.004, 0, 0);
-    for (int b = 0; b < 3; ++b) kept.set_wall_transform(b, pose);
     if (build == 20) {  // a new bead order: reversed
       std::vector<int> order(x.size());
       for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(order.size() - 1 - k);
@@ -244,18 +309,9 @@ TEST(PairFinders, WallClearancesGiveTheListsOfAFreshFinderWhileBeadsAndWallsMove
       std::reverse(r.begin(), r.end());
       kept.permute_beads(order);
     }
-    std::vector<std::pair<int, int>> pairs_kept, pairs_fresh;
-    WallCandidates walls_kept, walls_fresh;
-    kept.rebuild(x, r, pairs_kept, walls_kept);
-    BulletContactFinder fresh(s);
-    add_walls(fresh);
-    for (int b = 0; b < 3; ++b) fresh.set_wall_transform(b, pose);
-    fresh.rebuild(x, r, pairs_fresh, walls_fresh);
-    ASSERT_EQ(walls_kept.pair, walls_fresh.pair) << "build " << build;
-    ASSERT_EQ(walls_kept.triangles, walls_fresh.triangles) << "build " << build;
-    ASSERT_EQ(walls_kept.triangle_start, walls_fresh.triangle_start) << "build " << build;
-    ASSERT_EQ(pairs_kept, pairs_fresh) << "build " << build;
-    if (!walls_fresh.pair.empty()) ++skipped_builds_with_contacts;
+    const WallCandidates walls = expect_lists_of_a_fresh_finder(kept, s, add_walls, pose, x, r, build);
+    if (::testing::Test::HasFailure()) return;
+    if (!walls.pair.empty()) ++skipped_builds_with_contacts;
     // Drift: every bead up to 3 skins toward the axis's outside (toward the shell), 1 in 100
     // jumps anywhere in the cloud.
     for (std::size_t i = 0; i < x.size(); ++i) {
