@@ -13,3 +13,7 @@ rotation: {speed_rpm: 3}
 time_step: {rayleigh_fraction: 0.4}
 duration: {seconds: 120}
 seed: 1
+# Per-bead skins (engine/BeadSkins.hpp), as the 0B bed: the same contacts as any skin, with 3.9
+# times fewer list builds than one 0.3 mm skin on the flowing bed (12.44 against 9.25 M
+# particle-steps/s on 2 threads, 20 December; docs/performance.md, "Wall contacts on lanes").
+skin_per_bead: {min_mm: 0.08, max_mm: 0.8, lookahead_ms: 3}
