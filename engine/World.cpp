@@ -608,8 +608,9 @@ double World::queue_wall_contacts(const Eigen::Vector3d& wall_spin, std::size_t 
     // The active slots of the last step: the first touching[k] (an inactive slot is all
     // default: only active ones are copied and, where no contact takes their place, reset).
     // Only those are read: a candidate's four slots are five cache lines, and the loads of
-    // the inactive ones' flags waited on memory (38 % of this function's samples on the
-    // paper's 36,088-bead bed, 19 December).
+    // the inactive ones' flags waited on memory (38 % of the samples of add_wall_contacts,
+    // as this function was before its laws went to lanes, on the paper's 36,088-bead bed,
+    // 19 December).
     const int n_old = walls_.touching[k];
     if (!any_hit && n_old == 0) continue;  // not touching, and no slot to clear
     auto& slots = walls_.slots[k];
@@ -646,7 +647,7 @@ double World::queue_wall_contacts(const Eigen::Vector3d& wall_spin, std::size_t 
     for (int u = used; u < n_old; ++u) slots[u] = WallContactSlot{};
     // A bead touching a peripheral body since the last step has its first contact time (set
     // then, or before): only a new contact reads it (a read that waited on memory in a bed
-    // larger than the caches, 17 % of this function's samples).
+    // larger than the caches, 17 % of add_wall_contacts' samples).
     const bool was_touching = n_old > 0;
     walls_.touching[k] = static_cast<std::uint8_t>(used);
     if (used > 0 && !was_touching && wall_bodies_[body].peripheral && std::isnan(b.first_wall_contact_s[i]))
