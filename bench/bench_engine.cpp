@@ -455,15 +455,16 @@ int run(BenchOptions o) {
       std::printf("# peak RSS %.1f MiB (%.0f bytes per bead, whole process); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions\n",
                   ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / n, static_cast<long long>(diag.bead_contacts),
                   static_cast<long long>(diag.wall_contacts), static_cast<long long>(diag.rebuilds), bed.sim->revolutions());
-      std::printf("# resident MiB (peak so far): built %.1f (%.1f), settled %.1f (%.1f), end %.1f (%.1f); candidates %zu bead pairs (%.2f per bead), %zu bead-wall\n",
+      std::printf("# resident MiB (peak so far): built %.1f (%.1f), settled %.1f (%.1f), end %.1f (%.1f); candidates %zu bead pairs (%.2f per bead), %zu bead-wall (%zu of them flat patches)\n",
                   bed.rss_built, bed.peak_built, bed.rss_settled, bed.peak_settled, resident_mib(), peak_mib(),
-                  w.bead_pairs().size(), w.bead_pairs().size() / n, w.wall_candidates().size());
+                  w.bead_pairs().size(), w.bead_pairs().size() / n, w.wall_candidates().size(),
+                  w.wall_candidates().flat_patches());
     } else {  // one process holds every bed: its growth over the setup, not a peak of its own
-      std::printf("# %s: resident growth over its setup %.1f MiB (%.0f bytes per bead); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions; candidates %zu bead pairs (%.2f per bead), %zu bead-wall\n",
+      std::printf("# %s: resident growth over its setup %.1f MiB (%.0f bytes per bead); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions; candidates %zu bead pairs (%.2f per bead), %zu bead-wall (%zu of them flat patches)\n",
                   bed.scene.name.c_str(), bed.rss_ready - bed.rss_before, (bed.rss_ready - bed.rss_before) * 1048576.0 / n,
                   static_cast<long long>(diag.bead_contacts), static_cast<long long>(diag.wall_contacts),
                   static_cast<long long>(diag.rebuilds), bed.sim->revolutions(), w.bead_pairs().size(),
-                  w.bead_pairs().size() / n, w.wall_candidates().size());
+                  w.bead_pairs().size() / n, w.wall_candidates().size(), w.wall_candidates().flat_patches());
     }
   }
   if (beds.size() > 1) std::printf("# peak RSS %.1f MiB, the whole process with every bed\n", ru.ru_maxrss / 1024.0);

@@ -4,6 +4,7 @@
 #include "contact/SpherePair.hpp"
 #include "contact/TriangleGeometry.hpp"
 #include "engine/FixedOrderTransform.hpp"
+#include "engine/FlatPatch.hpp"
 #include "engine/ThreadOrderJoin.hpp"
 
 #include <btBulletCollisionCommon.h>
@@ -48,6 +49,7 @@ struct Wall {
   WallShape shape;
   TriangleMesh mesh;                       // our own double copy (features, closest points)
   std::vector<TrianglePrism> prisms;       // per triangle: its plane and edge planes
+  std::vector<std::uint8_t> open_edges;    // meshes, per triangle: its open edges (engine/FlatPatch.hpp)
   std::vector<int> index_storage;          // for btTriangleIndexVertexArray
   std::vector<double> vertex_storage;
   std::unique_ptr<btTriangleIndexVertexArray> mesh_interface;
@@ -274,6 +276,7 @@ int BulletContactFinder::add_wall(const TriangleMesh& mesh, WallShape shape) {
   if (shape == WallShape::ConvexHull && impl_->settings.exact_hulls)
     w->exact_hull = orient_closed_convex(w->mesh.vertices, w->mesh.triangles, w->prisms);
   if (shape == WallShape::TriangleMesh) {
+    w->open_edges = open_edge_masks(w->mesh, w->prisms);
     for (const auto& t : mesh.triangles) w->index_storage.insert(w->index_storage.end(), t.begin(), t.end());
     for (const auto& v : mesh.vertices) w->vertex_storage.insert(w->vertex_storage.end(), {v.x(), v.y(), v.z()});
     w->mesh_interface = std::make_unique<btTriangleIndexVertexArray>(
@@ -456,12 +459,19 @@ void BulletContactFinder::rebuild(const std::vector<Eigen::Vector3d>& x, const s
       keep = hits.count > 0 && -hits.hit[0].overlap < skin;
     } else {
       const double look = reach + kLookAhead * skin;
+      const std::size_t first = part.triangles.size();
       NearTriangleList near(w.mesh, w.prisms.data(), p, reach, part.triangles);
       const btVector3 e(look, look, look);
       static_cast<const btBvhTriangleMeshShape*>(w.shape_bt.get())->processAllTriangles(&near, bt(p) - e, bt(p) + e);
       // Nothing within the query box (an AABB of half-width look): at least look away.
       clear = {p, 0.999 * std::min(look, std::sqrt(near.min_distance2))};
       keep = near.added > 0;
+      // Every triangle within the reach in one plane, no open edge within it: the plane alone.
+      if (keep && m.settings.flat_patches &&
+          flat_patch_around(w.mesh, w.prisms, w.open_edges, part.triangles.data() + first, near.added, p, reach)) {
+        part.triangles[first] = flat_patch_entry(part.triangles[first]);
+        part.triangles.resize(first + 1);
+      }
     }
     if (!keep) return;
     part.pair.emplace_back(bead, body);
@@ -534,8 +544,26 @@ void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre,
 
 void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre, double radius, const int* triangles,
                                         int triangle_count, WallHits& out) const {
-  if (impl_->walls[body]->shape == WallShape::ConvexHull) {
+  const Wall& w = *impl_->walls[body];
+  if (w.shape == WallShape::ConvexHull) {
     wall_contacts(body, centre, radius, 0.0, out);
+    return;
+  }
+  if (triangle_count == 1 && is_flat_patch_entry(triangles[0])) {
+    // A flat patch (engine/FlatPatch.hpp): the projection on its plane, computed as
+    // near_point does over a face, so a bead over a face gets the same bits either way.
+    out.count = 0;
+    const TrianglePrism& plane = w.prisms[flat_patch_triangle(triangles[0])];
+    const Eigen::Vector3d p = transformed(w.world_to_body, centre);
+    const double d = plane.normal.dot(p) - plane.offset;
+    const double d2 = d * d;
+    if (!(d2 < radius * radius)) return;
+    const double dist = std::sqrt(d2);
+    if (!(dist > 0)) return;  // centre on the plane: no direction
+    const Eigen::Vector3d point = p - d * plane.normal;
+    const Eigen::Vector3d n_body = (p - point) / dist;
+    out.hit[0] = {rotated(w.body_to_world.linear(), n_body), transformed(w.body_to_world, point), radius - dist};
+    out.count = 1;
     return;
   }
   mesh_contacts(body, centre, radius, 0.0,

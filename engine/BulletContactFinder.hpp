@@ -41,7 +41,9 @@ struct WallHits {
 };
 
 // Bead-wall candidates from a rebuild: (bead, body) sorted, and per candidate the triangles of
-// a mesh body near the bead (CSR: triangles[triangle_start[k] .. triangle_start[k + 1])).
+// a mesh body near the bead (CSR: triangles[triangle_start[k] .. triangle_start[k + 1])), or
+// the one entry flat_patch_entry(t) where they are a flat patch in the plane of triangle t
+// (engine/FlatPatch.hpp).
 struct WallCandidates {
   std::vector<std::pair<int, int>> pair;
   std::vector<int> triangle_start{0};
@@ -64,6 +66,11 @@ struct ContactFinderSettings {
   // GJK/EPA for every hull query (what the exact one is tested against). A hull that is not
   // closed and convex always goes through GJK.
   bool exact_hulls = true;
+  // A mesh candidate whose triangles within the reach are one flat patch (engine/FlatPatch.hpp:
+  // one plane, no open edge within the reach; a bead on an end panel away from its rim) keeps
+  // the plane alone, and its contact at every step is the projection on it, the same contact
+  // as the triangles give. false: the triangles always (what the plane is tested against).
+  bool flat_patches = true;
   double merge_angle_deg = 15.0;    // contacts of one bead with one mesh whose normals are
                                     // closer than this are merged (the deepest kept): the
                                     // concave seam between two shell facets gives one contact

@@ -1,6 +1,7 @@
 #include "engine/ContactLists.hpp"
 
 #include "engine/CountingSort.hpp"
+#include "engine/FlatPatch.hpp"
 
 #include <algorithm>
 
@@ -129,6 +130,13 @@ void WallCandidateList::assign_touching(const std::vector<Touching>& contacts) {
   }
   triangle_start.assign(m + 1, 0);
   triangles.clear();
+}
+
+std::size_t WallCandidateList::flat_patches() const {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k + 1 < triangle_start.size(); ++k)
+    n += triangle_start[k + 1] - triangle_start[k] == 1 && is_flat_patch_entry(triangles[triangle_start[k]]);
+  return n;
 }
 
 void WallCandidateList::rebuild(WallCandidates& found, std::size_t beads) {

@@ -88,13 +88,15 @@ struct WallContactSlot {
 struct WallCandidateList {
   static constexpr int kSlots = 4;
   std::vector<std::pair<int, int>> pair;  // (bead, body)
-  std::vector<int> triangle_start{0};     // mesh triangles near each candidate (CSR)
-  std::vector<int> triangles;
+  std::vector<int> triangle_start{0};     // mesh triangles near each candidate (CSR), or one
+  std::vector<int> triangles;             // flat patch entry (engine/FlatPatch.hpp)
   std::vector<std::array<WallContactSlot, kSlots>> slots;
   std::vector<std::uint8_t> touching;     // its active slots (0 to kSlots): always the first ones
   std::vector<int> bead_start;            // CSR over beads, size beads + 1
 
   std::size_t size() const { return pair.size(); }
+  // How many candidates stand for a flat patch, their plane alone (since the last rebuild).
+  std::size_t flat_patches() const;
   // Replaces the list by the finder's candidates, keeping the slots of touching candidates in
   // both (the others hold no active slot). found receives the old lists (buffers, reused).
   void rebuild(WallCandidates& found, std::size_t beads);
