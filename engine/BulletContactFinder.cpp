@@ -89,18 +89,35 @@ FeatureKey feature_key(TriangleFeature f, int tri, const std::array<int, 3>& v) 
   return {0, tri, -1};
 }
 
+// The edges (bits as in open_edge_masks) a closest point's feature lies on: an edge, or the two
+// edges that meet at a vertex; none for the face.
+std::uint8_t feature_edges(TriangleFeature f) {
+  switch (f) {
+    case TriangleFeature::Face: return 0;
+    case TriangleFeature::Edge01: return 0b001;
+    case TriangleFeature::Edge12: return 0b010;
+    case TriangleFeature::Edge20: return 0b100;
+    case TriangleFeature::Vertex0: return 0b101;
+    case TriangleFeature::Vertex1: return 0b011;
+    case TriangleFeature::Vertex2: return 0b110;
+  }
+  return 0;
+}
+
 // Collects the triangles near a sphere centre (body frame). Small fixed buffer: a bead
 // touches few triangles (128 at the centre of a fan, all one vertex feature).
 class NearTriangles final : public btTriangleCallback {
  public:
-  NearTriangles(const TriangleMesh& mesh, const TrianglePrism* prisms, const Eigen::Vector3d& p, double reach)
-      : mesh_(mesh), prisms_(prisms), p_(p), reach_(reach) {}
+  NearTriangles(const TriangleMesh& mesh, const TrianglePrism* prisms, const std::uint8_t* open_edges,
+                const Eigen::Vector3d& p, double reach)
+      : mesh_(mesh), prisms_(prisms), open_edges_(open_edges), p_(p), reach_(reach) {}
   void processTriangle(btVector3*, int, int tri) override {
     ClosestPoint cp;
     double d2;
     if (!near_point(prisms_[tri], mesh_.vertices.data(), mesh_.triangles[tri], p_, reach_, cp, d2) ||
         d2 >= reach_ * reach_)
       return;
+    if (beyond_flat_edges(cp, tri, d2)) return;
     const FeatureKey key = feature_key(cp.feature, tri, mesh_.triangles[tri]);
     for (int k = 0; k < count; ++k)
       if (hits[k].key == key) return;  // the same edge or vertex seen from another triangle
@@ -113,8 +130,23 @@ class NearTriangles final : public btTriangleCallback {
   bool overflow = false;
 
  private:
+  // A closest point on flat edges only (an edge, or a vertex between two, with a coplanar
+  // neighbour beyond each; engine/FlatPatch.hpp) that p does not project onto: a neighbour
+  // beyond is nearer and stands for the surface there, whose closest point is a face, an open
+  // edge or vertex, or p's projection, and is kept. Kept, this point would be a second contact
+  // of one flat surface, tilted towards the edge (beyond the merge angle for a bead pressed
+  // deep into thin triangles).
+  bool beyond_flat_edges(const ClosestPoint& cp, int tri, double d2) const {
+    const std::uint8_t edges = feature_edges(cp.feature);
+    if (edges == 0 || (open_edges_[tri] & edges) != 0) return false;
+    const Eigen::Vector3d v = p_ - cp.point;
+    const double along = v.dot(prisms_[tri].normal);
+    const double across2 = d2 - along * along;  // the squared in-plane offset
+    return across2 > 1e-18 * d2;               // more than 1e-9 rad of tilt
+  }
   const TriangleMesh& mesh_;
   const TrianglePrism* prisms_;
+  const std::uint8_t* open_edges_;
   Eigen::Vector3d p_;
   double reach_;
 };
@@ -580,7 +612,7 @@ void BulletContactFinder::mesh_contacts(int body, const Eigen::Vector3d& centre,
   out.count = 0;
   const Eigen::Vector3d p = transformed(w.world_to_body, centre);
   const double reach = radius + max_gap;
-  NearTriangles near(w.mesh, w.prisms.data(), p, reach);
+  NearTriangles near(w.mesh, w.prisms.data(), w.open_edges.data(), p, reach);
   for_each(near);
   // De-duplicate features: an edge belonging to a triangle hit on its face, and a vertex
   // belonging to a face- or edge-hit, are the same contact seen from a neighbour.

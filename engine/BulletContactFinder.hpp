@@ -12,7 +12,9 @@
 //   set every step.
 // - Narrowphase for a bead and a wall body, in the body frame: for meshes, triangles from
 //   processAllTriangles with our own closest-point test and feature de-duplication (one
-//   contact per face, edge or vertex region; near-parallel contacts merged); for hulls,
+//   contact per face, edge or vertex region; a closest point on flat edges that the centre
+//   does not project onto dropped; near-parallel contacts merged), and a candidate whose
+//   triangles are one flat patch kept as its plane (engine/FlatPatch.hpp); for hulls,
 //   Bullet's GJK (EPA when the centre is inside) narrows the candidates at list builds, and
 //   the contact of every step is our exact closest point over the hull's faces.
 #include "engine/CellGridPairFinder.hpp"

@@ -188,16 +188,16 @@ TEST(FlatPatch, ThePlaneGivesTheTrianglesContactsToBeadsMovedWithinTheSkin) {
   EXPECT_EQ(bit_equal, touching[0]) << "panel contacts equal to the bit";
 }
 
-TEST(FlatPatch, ABeadPressedDeepIntoAPanelGetsOneContactFromThePlane) {
+TEST(FlatPatch, ABeadPressedDeepIntoAPanelGetsOneContactEitherWay) {
   // 40 % of its radius into the panel at 5 mm from the axis, where the fan's triangles are
-  // 0.25 mm wide: the triangles' own closest points on edges of triangles further along the
-  // fan tilt by more than the merge angle (15 deg), and the triangles give extra contacts of
-  // one flat surface. The plane gives the one contact, along the panel's normal.
+  // 0.25 mm wide. The closest points of the triangles further along the fan lie on their flat
+  // spokes and tilt by more than the merge angle (15 deg): kept, they were extra contacts of
+  // one flat surface (until 20 December). The plane gives the one contact, and so do the
+  // triangles, which now drop a closest point on flat edges that the centre does not project onto.
   const TriangleMesh panel = fan_panel(0.05, 0.0, 128);
   const double radius = 1e-3;
   const std::vector<Eigen::Vector3d> x = {{0.005, 0.0004, 0.6 * radius}};
   const std::vector<double> r = {radius};
-  int counts[2];
   for (int k = 0; k < 2; ++k) {
     ContactFinderSettings s;
     s.skin_m = 1e-4;
@@ -208,13 +208,61 @@ TEST(FlatPatch, ABeadPressedDeepIntoAPanelGetsOneContactFromThePlane) {
     WallCandidates lists;
     f.rebuild(x, r, pairs, lists);
     ASSERT_EQ(lists.pair.size(), 1u);
-    WallHits hits;
-    f.wall_contacts(0, x[0], radius, lists.triangles.data(), static_cast<int>(lists.triangles.size()), hits);
-    counts[k] = hits.count;
-    ASSERT_GE(hits.count, 1);
-    EXPECT_EQ(hits.hit[0].normal, Eigen::Vector3d(0, 0, 1));
-    EXPECT_DOUBLE_EQ(hits.hit[0].overlap, 0.4 * radius);
+    EXPECT_EQ(lists.triangles.size() == 1 && is_flat_patch_entry(lists.triangles[0]), k == 0);
+    for (const bool cached : {true, false}) {  // the list's triangles, and a search of the whole body
+      WallHits hits;
+      if (cached)
+        f.wall_contacts(0, x[0], radius, lists.triangles.data(), static_cast<int>(lists.triangles.size()), hits);
+      else
+        f.wall_contacts(0, x[0], radius, 0.0, hits);
+      ASSERT_EQ(hits.count, 1) << (k == 0 ? "plane" : "triangles") << (cached ? ", cached" : ", whole body");
+      EXPECT_EQ(hits.hit[0].normal, Eigen::Vector3d(0, 0, 1));
+      EXPECT_DOUBLE_EQ(hits.hit[0].overlap, 0.4 * radius);
+    }
   }
-  EXPECT_EQ(counts[0], 1) << "the plane";
-  EXPECT_GT(counts[1], 1) << "the triangles (if this fails, their de-duplication has learnt flat edges)";
+}
+
+TEST(FlatPatch, ContactsAtABoundaryOfAFlatPlateAreKept) {
+  // A flat square plate of 4 x 4 cells (every inner edge flat): a bead beyond its corner
+  // touches the corner vertex, one beyond a side touches that open edge, each once, along the
+  // line from the point to the centre; one over the middle of a cell touches the face.
+  const double h = 0.01;
+  const TriangleMesh plate = tilted_plate(h, 4, Eigen::Isometry3d::Identity());
+  ContactFinderSettings s;
+  s.flat_patches = false;  // the triangles' own path
+  BulletContactFinder f(s);
+  f.add_wall(plate, WallShape::TriangleMesh);
+  const double radius = 1e-3;
+  struct Case {
+    Eigen::Vector3d centre, point;
+  } cases[] = {{{h + 3e-4, h + 3e-4, 5e-4}, {h, h, 0}},             // beyond the corner
+               {{0.003, -h - 4e-4, 6e-4}, {0.003, -h, 0}},          // beyond a side
+               {{0.0013, 0.0012, 9e-4}, {0.0013, 0.0012, 0}},       // over a cell
+               {{0.0, 0.0, -8e-4}, {0.0, 0.0, 0}},                  // over an inner vertex, below
+               {{0.005, 0.0025, 7e-4}, {0.005, 0.0025, 0}}};        // over an inner edge
+  for (const Case& c : cases) {
+    WallHits hits;
+    f.wall_contacts(0, c.centre, radius, 0.0, hits);
+    ASSERT_EQ(hits.count, 1) << c.centre.transpose();
+    EXPECT_LT((hits.hit[0].point - c.point).norm(), 1e-15) << c.centre.transpose();
+    EXPECT_NEAR(hits.hit[0].overlap, radius - (c.centre - c.point).norm(), 1e-15);
+    EXPECT_LT((hits.hit[0].normal - (c.centre - c.point).normalized()).norm(), 1e-12);
+  }
+  // Over the inner edges of a tilted plate, where rounding can put a point outside both
+  // triangles' prisms: each of 2,000 centres along them still gets its one contact.
+  const Eigen::Isometry3d pose = some_pose();
+  const TriangleMesh tilted = tilted_plate(h, 4, pose);
+  BulletContactFinder g(s);
+  g.add_wall(tilted, WallShape::TriangleMesh);
+  const Eigen::Vector3d n = pose.linear() * Eigen::Vector3d::UnitZ();
+  for (int k = 0; k < 2000; ++k) {
+    const double t = (k + 0.5) / 2000;
+    // Alternately along the middle cell row's diagonal and along the shared side x = 0.
+    const Eigen::Vector3d on_edge = k % 2 ? pose * Eigen::Vector3d(-0.005 + 0.005 * t, -0.005 + 0.005 * t, 0)
+                                          : pose * Eigen::Vector3d(0.0, -h + 2 * h * t, 0);
+    WallHits hits;
+    g.wall_contacts(0, on_edge + 9e-4 * n, radius, 0.0, hits);
+    ASSERT_EQ(hits.count, 1) << "centre " << k;
+    EXPECT_NEAR(hits.hit[0].overlap, 1e-4, 1e-15) << "centre " << k;
+  }
 }
