@@ -89,6 +89,14 @@ FeatureKey feature_key(TriangleFeature f, int tri, const std::array<int, 3>& v) 
   return {0, tri, -1};
 }
 
+// The contact of a sphere (centre p, body frame) with a wall whose nearest surface point is
+// `point`, dist > 0 away: the normal from the surface towards the centre and the point in the
+// world frame, the overlap radius - dist.
+WallHit world_hit(const Wall& w, const Eigen::Vector3d& p, const Eigen::Vector3d& point, double dist, double radius) {
+  const Eigen::Vector3d n_body = (p - point) / dist;
+  return {rotated(w.body_to_world.linear(), n_body), transformed(w.body_to_world, point), radius - dist};
+}
+
 // The edges (bits as in open_edge_masks) a closest point's feature lies on: an edge, or the two
 // edges that meet at a vertex; none for the face.
 std::uint8_t feature_edges(TriangleFeature f) {
@@ -592,9 +600,7 @@ void BulletContactFinder::wall_contacts(int body, const Eigen::Vector3d& centre,
     if (!(d2 < radius * radius)) return;
     const double dist = std::sqrt(d2);
     if (!(dist > 0)) return;  // centre on the plane: no direction
-    const Eigen::Vector3d point = p - d * plane.normal;
-    const Eigen::Vector3d n_body = (p - point) / dist;
-    out.hit[0] = {rotated(w.body_to_world.linear(), n_body), transformed(w.body_to_world, point), radius - dist};
+    out.hit[0] = world_hit(w, p, p - d * plane.normal, dist, radius);
     out.count = 1;
     return;
   }
@@ -642,13 +648,12 @@ void BulletContactFinder::mesh_contacts(int body, const Eigen::Vector3d& centre,
     const TriangleHit& h = near.hits[order[k]];
     const double dist = std::sqrt(h.distance2);
     if (!(dist > 0)) continue;  // centre on the surface: no direction (overlap = radius is caught earlier)
-    const Eigen::Vector3d n_body = (p - h.point) / dist;
-    const Eigen::Vector3d n_world = rotated(w.body_to_world.linear(), n_body);
+    const WallHit hit = world_hit(w, p, h.point, dist, radius);
     bool merged = false;
     for (int q = 0; q < out.count; ++q)
-      if (out.hit[q].normal.dot(n_world) > impl_->cos_merge) merged = true;
+      if (out.hit[q].normal.dot(hit.normal) > impl_->cos_merge) merged = true;
     if (merged) continue;
-    out.hit[out.count++] = {n_world, transformed(w.body_to_world, h.point), radius - dist};
+    out.hit[out.count++] = hit;
   }
 }
 
