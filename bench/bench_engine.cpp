@@ -88,6 +88,7 @@ struct BenchOptions {
   std::vector<std::string> bead_skin_frames{"drum"};  // each per-bead setting in these frames
   std::vector<std::string> prefetch;  // the force stage's partner prefetch, on and/or off, in turn
   std::vector<std::string> second_sides;  // where the force stage sums second sides, in turn: sweep, slots
+  std::vector<std::string> step_sweeps;   // how a step that builds no lists runs, in turn: pipelined, staged
   std::vector<int> one_thread_cpus;  // each 1-thread measurement once on each of these CPUs (none: unpinned)
 };
 
@@ -105,6 +106,7 @@ struct SkinChoice {
   std::string label;
   bool prefetch = true;               // WorldSettings::prefetch_partners
   bool second_sides_in_sweep = true;  // WorldSettings::second_sides_in_sweep
+  bool pipelined = true;              // WorldSettings::pipelined_sweep
 };
 
 // A measurement's key: (scene, team, skin choice), indices into run()'s lists.
@@ -155,6 +157,12 @@ int main(int argc, char** argv) {
                  "slots, summed by the accumulation stage), or sweep,slots (the same bits)")
       ->delimiter(',')
       ->check(CLI::IsMember({"sweep", "slots"}));
+  app.add_option("--step-sweep", o.step_sweeps,
+                 "how a step that builds no lists runs, measured in turn with every other setting: pipelined (the "
+                 "drift just ahead of the force stage, the closing kick right behind it, in one pass; the engine's "
+                 "default), staged (the stages one pass each), or pipelined,staged (the same bits)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"pipelined", "staged"}));
   app.add_option("--one-thread-cpus", o.one_thread_cpus,
                  "run each 1-thread measurement once on each of these CPUs, held there (e.g. 0,1), and give every "
                  "team's speed-up against each and against their mean")
@@ -323,9 +331,10 @@ int run(BenchOptions o) {
   };
   cross(o.prefetch, [](SkinChoice& c, const std::string& v) { c.prefetch = v == "on"; });
   cross(o.second_sides, [](SkinChoice& c, const std::string& v) { c.second_sides_in_sweep = v == "sweep"; });
+  cross(o.step_sweeps, [](SkinChoice& c, const std::string& v) { c.pipelined = v == "pipelined"; });
   for (SkinChoice& c : skins)
     c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch") +
-              (c.second_sides_in_sweep ? "" : ", second sides in slots");
+              (c.second_sides_in_sweep ? "" : ", second sides in slots") + (c.pipelined ? "" : ", staged");
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
@@ -344,6 +353,7 @@ int run(BenchOptions o) {
           }
           w.set_prefetch_partners(skins[c].prefetch);
           w.set_second_sides_in_sweep(skins[c].second_sides_in_sweep);
+          w.set_pipelined_sweep(skins[c].pipelined);
           omp_set_num_threads(t);
           std::unique_ptr<CpuPin> pin;
           if (teams[team].cpu >= 0) {
@@ -455,6 +465,8 @@ int run(BenchOptions o) {
       std::printf("# peak RSS %.1f MiB (%.0f bytes per bead, whole process); contacts %lld bead, %lld wall; rebuilds %lld; %.2f revolutions\n",
                   ru.ru_maxrss / 1024.0, ru.ru_maxrss * 1024.0 / n, static_cast<long long>(diag.bead_contacts),
                   static_cast<long long>(diag.wall_contacts), static_cast<long long>(diag.rebuilds), bed.sim->revolutions());
+      std::printf("# steps run as one pipelined sweep: %lld of %lld\n", static_cast<long long>(diag.pipelined_steps),
+                  static_cast<long long>(w.step_count()));
       std::printf("# resident MiB (peak so far): built %.1f (%.1f), settled %.1f (%.1f), end %.1f (%.1f); candidates %zu bead pairs (%.2f per bead), %zu bead-wall (%zu of them flat patches)\n",
                   bed.rss_built, bed.peak_built, bed.rss_settled, bed.peak_settled, resident_mib(), peak_mib(),
                   w.bead_pairs().size(), w.bead_pairs().size() / n, w.wall_candidates().size(),

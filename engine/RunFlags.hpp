@@ -3,7 +3,8 @@
 // present step, so that a thread can wait for the runs it depends on instead of for the whole
 // team at a barrier.
 //
-// Used between the force stage and the accumulation (World::run_stages_of_step): the beads of
+// Used between the pipelined sweep's head drift and the runs below that read it, and between
+// the force stage and the accumulation (World::run_stages_of_step): the beads of
 // thread t's run whose second sides are in their slots (those near the cut below the run,
 // engine/SecondSideSink.hpp) need the slots that the threads below t wrote in their force
 // stage; t's other beads are complete when its own force stage is. So t kicks those first and
@@ -38,19 +39,25 @@ class RunFlags {
   // Returns once threads [0, t) have raised their flags with token (spins: the team's threads
   // are running, as at a barrier; yields after a while, should the machine be oversubscribed).
   void wait_below(int t, std::uint64_t token) const {
-    for (int u = 0; u < t; ++u)
-      for (int spins = 0; flags_[u].token.load(std::memory_order_acquire) != token; ++spins) {
-        if (spins < 4096) {
-#if defined(__x86_64__) || defined(__i386__)
-          _mm_pause();
-#endif
-        } else {
-          std::this_thread::yield();
-        }
-      }
+    for (int u = 0; u < t; ++u) wait(u, token);
+  }
+  // Returns once threads (t, team) have raised their flags with token (the same way).
+  void wait_above(int t, int team, std::uint64_t token) const {
+    for (int u = t + 1; u < team; ++u) wait(u, token);
   }
 
  private:
+  void wait(int u, std::uint64_t token) const {
+    for (int spins = 0; flags_[u].token.load(std::memory_order_acquire) != token; ++spins) {
+      if (spins < 4096) {
+#if defined(__x86_64__) || defined(__i386__)
+        _mm_pause();
+#endif
+      } else {
+        std::this_thread::yield();
+      }
+    }
+  }
   struct alignas(64) Flag {  // a line each: raising one does not disturb a waiter on another
     std::atomic<std::uint64_t> token{0};
   };

@@ -24,25 +24,6 @@ namespace {
 constexpr double kSlotMatchCos = 0.7071;  // a wall contact keeps its history if its normal
                                           // turned less than 45 degrees since the last step
 
-// Half a step of velocity Verlet's kick, v += F/m h and w += T/I h (h = dt/2, s), through raw
-// pointers: the compiler then keeps them in registers instead of reloading each vector's data
-// pointer after every store.
-struct HalfKick {
-  Eigen::Vector3d* v;
-  Eigen::Vector3d* w;
-  const Eigen::Vector3d* force;
-  const Eigen::Vector3d* torque;
-  const double* inv_mass;
-  const double* inv_inertia;
-  double h;
-  HalfKick(BeadState& b, double h_s)
-      : v(b.v.data()), w(b.w.data()), force(b.force.data()), torque(b.torque.data()), inv_mass(b.inv_mass.data()),
-        inv_inertia(b.inv_inertia.data()), h(h_s) {}
-  void operator()(std::size_t i) const {
-    v[i] += force[i] * (inv_mass[i] * h);
-    w[i] += torque[i] * (inv_inertia[i] * h);
-  }
-};
 }  // namespace
 
 World::World(const WorldSettings& settings, std::vector<Material> materials, PairTable pairs)
@@ -80,6 +61,7 @@ World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
 int World::add_wall(const WallBody& body, const TriangleMesh& mesh) {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   if (body.material < 0 || static_cast<std::size_t>(body.material) >= materials_.size())
     throw std::invalid_argument("wall '" + body.name + "': material index out of range");
   const int index = finder_->add_wall(mesh, body.shape);
@@ -93,6 +75,7 @@ int World::add_wall(const WallBody& body, const TriangleMesh& mesh) {
 bool World::wall_exact_hull(int body) const { return finder_->exact_hull(body); }
 
 void World::add_bead(const BeadSpec& bead) {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   if (bead.material < 0 || static_cast<std::size_t>(bead.material) >= materials_.size())
     throw std::invalid_argument("bead " + std::to_string(bead.id) + ": material index out of range");
   if (!(bead.radius_m > 0) || !(bead.density_kg_m3 > 0))
@@ -102,11 +85,13 @@ void World::add_bead(const BeadSpec& bead) {
 }
 
 void World::set_time_step(double dt_s) {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::invalid_argument("time step must be finite and > 0");
   settings_.time_step_s = dt_s;
 }
 
 void World::set_skin(double skin_m) {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   if (!(skin_m > 0) || !std::isfinite(skin_m)) throw std::invalid_argument("skin must be finite and > 0");
   settings_.finder.skin_m = skin_m;
   finder_->set_skin(walls_skin());
@@ -114,6 +99,7 @@ void World::set_skin(double skin_m) {
 }
 
 void World::set_per_bead_skin(const PerBeadSkinSettings& skins) {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   validate(skins);
   settings_.per_bead_skin = skins;
   finder_->set_skin(walls_skin());
@@ -138,6 +124,7 @@ void World::forget_wall_histories() {
 }
 
 void World::set_drum_motion(const DrumMotion& motion) {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   motion_ = motion;
   for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, motion_.transform(time_));
 }
@@ -169,52 +156,83 @@ void World::run_stages_of_step() {
   // before the region (the drift does not read it), every thread then merges the moves and
   // answers the move check itself (no single and its barrier), and a team of one runs the
   // same code outside any region (orphaned barriers return at once).
+  //
+  // A step whose move check the last closing kick has found (ClosingKick: the centres the
+  // drift will give, before it runs) and which builds no lists runs pipelined: each thread
+  // drifts its beads just ahead of its force stage's need and kicks each complete bead right
+  // after its sum (SweepPipeline), without the barrier after the drift.
   const double t0 = omp_get_wtime();
   const int threads = omp_get_max_threads();
+  const std::size_t n = beads_.size();
   cut_thread_runs(threads);
   prepare_force_stage(threads);
   if (run_moves_.size() < static_cast<std::size_t>(threads)) run_moves_.resize(threads);
+  run_next_moves_.assign(static_cast<std::size_t>(threads), LargestMoves{});
   run_worst_.assign(static_cast<std::size_t>(threads), 0.0);  // (a smaller team leaves the rest at 0)
-  move_kinematic_bodies();
+  const bool predicted = next_moves_known_;
+  const LargestMoves next_moves = next_moves_;
+  move_kinematic_bodies();  // (forgets them: the time moves on)
+  const bool pipelined = predicted && settings_.pipelined_sweep && !rebuild_needed_ &&
+                         block_reach_.size() == (n + kForceBlock - 1) / kForceBlock && !skin_used_up(&next_moves);
+  if (pipelined) {
+    moves_known_ = false;  // (as detect() leaves it)
+    ++pipelined_steps_;
+  }
   bool rebuild = false;
   VelocityChecks checks;
   forces_done_.reserve(threads);
-  const std::uint64_t token = ++stage_token_;  // this step's, for forces_done_
-  double t_moved = t0, t_forces = t0, t_kicked = t0, t_accumulated = t0;  // thread 0's clock, s (the move check in t_moved)
+  heads_drifted_.reserve(threads);
+  const std::uint64_t token = ++stage_token_;  // this step's, for forces_done_ and heads_drifted_
+  const double t_decided = omp_get_wtime();
+  double t_moved = t_decided, t_forces = t_decided, t_kicked = t_decided, t_accumulated = t_decided;  // thread 0's clock, s (the move check in t_moved)
   int team_size = 1;  // (the team the region got)
   const auto stages = [&](int me, int team) {
-    // The drift also writes the force stage's copy of the centres, so that the barrier below
-    // serves both (one barrier less per step).
-    run_moves_[me] = integrate_positions_run(me, team, packed_.data(), time_);
-    const double arrived = omp_get_wtime();  // (a team's waits: StageTimes::team_wait)
+    double waited = 0;
+    VelocityChecks mine;
+    LargestMoves& next = run_next_moves_[me];
+    if (pipelined) {
+      SweepPipeline pipe;
+      pipe.token = token;
+      run_worst_[me] = forces_run(me, team, true, &pipe);
+      forces_done_.raise(me, token);
+      mine = pipe.checks;
+      next = pipe.next_moves;
+      waited = pipe.waited;
+      if (me == 0) t_forces = t_kicked = omp_get_wtime();
+    } else {
+      // The drift also writes the force stage's copy of the centres, so that the barrier below
+      // serves both (one barrier less per step).
+      run_moves_[me] = integrate_positions_run(me, team, packed_.data(), time_);
+      const double arrived = omp_get_wtime();  // (a team's waits: StageTimes::team_wait)
 #pragma omp barrier
-    double waited = omp_get_wtime() - arrived;
-    LargestMoves moves;  // every thread merges them, in the same order: the same answer
-    for (int t = 0; t < team; ++t) moves.merge(run_moves_[t]);
-    // (untracked moves, right after a build was asked for: skin_used_up answers yes at once)
-    const bool build = rebuild_needed_ || skin_used_up(&moves);
-    if (me == 0) {  // (read after the region only)
-      rebuild = build;
-      adopt_moves(moves);
-      if (!build) moves_known_ = false;  // as detect() leaves it
-      t_moved = omp_get_wtime();
+      waited = omp_get_wtime() - arrived;
+      LargestMoves moves;  // every thread merges them, in the same order: the same answer
+      for (int t = 0; t < team; ++t) moves.merge(run_moves_[t]);
+      // (untracked moves, right after a build was asked for: skin_used_up answers yes at once)
+      const bool build = rebuild_needed_ || skin_used_up(&moves);
+      if (me == 0) {  // (read after the region only)
+        rebuild = build;
+        adopt_moves(moves);
+        if (!build) moves_known_ = false;  // as detect() leaves it
+        t_moved = omp_get_wtime();
+      }
+      if (build) return;
+      run_worst_[me] = forces_run(me, team, true);
+      // No barrier: this thread's beads whose sums are complete (not in slots) are kicked at
+      // once; those in slots wait for the slots' writers, the threads below (engine/RunFlags.hpp).
+      // Neither kick writes a bead that a thread still in its force stage reads: a thread below
+      // reads only this run's beads whose first partner lies below the run, which are in slots.
+      forces_done_.raise(me, token);
+      if (me == 0) t_forces = omp_get_wtime();
+      mine = integrate_velocities_run(me, team, next, KickBeads::SumsComplete);
+      if (me == 0) t_kicked = omp_get_wtime();
     }
-    if (build) return;
-    run_worst_[me] = forces_run(me, team, true);
-    // No barrier: this thread's beads whose sums are complete (not in slots) are kicked at
-    // once; those in slots wait for the slots' writers, the threads below (engine/RunFlags.hpp).
-    // Neither kick writes a bead that a thread still in its force stage reads: a thread below
-    // reads only this run's beads whose first partner lies below the run, which are in slots.
-    forces_done_.raise(me, token);
-    if (me == 0) t_forces = omp_get_wtime();
-    VelocityChecks mine = integrate_velocities_run(me, team, KickBeads::SumsComplete);
     const double kicked = omp_get_wtime();
-    if (me == 0) t_kicked = kicked;
     forces_done_.wait_below(me, token);
     waited += omp_get_wtime() - kicked;
     accumulate_run(me, team);
     if (me == 0) t_accumulated = omp_get_wtime();
-    mine.merge(integrate_velocities_run(me, team, KickBeads::InSlots));
+    mine.merge(integrate_velocities_run(me, team, next, KickBeads::InSlots));
 #pragma omp critical(tumble_velocity_checks)
     checks.merge(mine);
     force_scratch_[me].step_wait = waited;
@@ -241,52 +259,38 @@ void World::run_stages_of_step() {
       times_.team_wait += force_scratch_[t].step_wait + std::max(0.0, t_end - force_scratch_[t].step_done);
   last_max_overlap_ = *std::max_element(run_worst_.begin(), run_worst_.end());
   adopt_checks(checks);
+  LargestMoves next;
+  for (int t = 0; t < team_size; ++t) next.merge(run_next_moves_[t]);
+  adopt_next_moves(next);
+  // (The pipelined sweep's drift and closing kick count as its force stage.)
   times_.forces += t_forces - t_moved;
   times_.accumulate += t_accumulated - t_kicked;
   times_.integrate += (t_kicked - t_forces) + (t_end - t_accumulated);
 }
 
 LargestMoves World::integrate_positions_run(int me, int team, PackedPosition* centres, double t_end) {
-  const double dt = settings_.time_step_s, h = 0.5 * dt;
   const std::size_t n = beads_.size();
-  auto& b = beads_;
   // The two largest moves since the last list build are found here, in the same pass (detect()).
   const bool track = x_at_build_.size() == n;
   LargestMoves moves;
   const double start = omp_get_wtime();
   const auto [first, last] = runs_.beads(me, team, n);
-  const HalfKick kick(b, h);
-  Eigen::Vector3d* x = b.x.data();
-  const Eigen::Vector3d* v = b.v.data();
-  const Eigen::Vector3d* at_build = x_at_build_.data();
-  // The force stage's copy of the centres is written in the same pass, while the bead's lines
-  // are in the cache: the kick has used the forces, which start again at zero. (A second pass
-  // read x, the forces and the torques again, from memory in a bed larger than the caches.)
-  const double* radius = b.radius.data();
-  Eigen::Vector3d* force = b.force.data();
-  Eigen::Vector3d* torque = b.torque.data();
-  const auto copy_for_forces = [&](std::size_t i) {
-    if (!centres) return;
-    centres[i] = {x[i].x(), x[i].y(), x[i].z(), radius[i]};
-    force[i].setZero();
-    torque[i].setZero();
-  };
+  const Drift drift(beads_, settings_.time_step_s, centres);
+  const Eigen::Vector3d* x = beads_.x.data();
   if (track && settings_.per_bead_skin.enabled && bead_skin_.size() == n) {
-    const double* skin = bead_skin_.data();
-    const MoveFrame frame = move_frame(t_end);  // where the drum is when they are checked
+    const MoveMeasure measure{x_at_build_.data(), bead_skin_.data(), move_frame(t_end)};
     for (std::size_t i = first; i < last; ++i) {
-      kick(i);
-      x[i] += v[i] * dt;
-      moves.add_excess(frame.move(x[i], at_build[i]) - skin[i]);
-      copy_for_forces(i);
+      drift(i);
+      measure.add(i, x[i], moves);
+    }
+  } else if (track) {  // (a rebuild is due when per-bead skins lack)
+    const MoveMeasure measure{x_at_build_.data(), nullptr, MoveFrame{}};
+    for (std::size_t i = first; i < last; ++i) {
+      drift(i);
+      measure.add(i, x[i], moves);
     }
   } else {
-    for (std::size_t i = first; i < last; ++i) {
-      kick(i);
-      x[i] += v[i] * dt;
-      if (track) moves.add((x[i] - at_build[i]).squaredNorm());  // (a rebuild is due when per-bead skins lack)
-      copy_for_forces(i);
-    }
+    for (std::size_t i = first; i < last; ++i) drift(i);
   }
   add_run_seconds(me, omp_get_wtime() - start);
   return moves;
@@ -302,6 +306,7 @@ void World::adopt_moves(const LargestMoves& moves) {
 }
 
 void World::integrate_positions() {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   const double t0 = omp_get_wtime();
   cut_thread_runs(omp_get_max_threads());
   LargestMoves moves;
@@ -313,6 +318,7 @@ void World::integrate_positions() {
 }
 
 void World::move_kinematic_bodies() {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   time_ += settings_.time_step_s;
   const Eigen::Isometry3d T = motion_.transform(time_);
   for (int b = 0; b < finder_->wall_count(); ++b) finder_->set_wall_transform(b, T);
@@ -369,6 +375,7 @@ std::vector<int> World::cell_order() const {
 }
 
 void World::reorder_beads(const std::vector<int>& order) {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   if (order.size() != beads_.size()) throw std::invalid_argument("reorder_beads: order has the wrong size");
   std::vector<int> map(order.size(), -1);  // old index -> new index
   for (std::size_t k = 0; k < order.size(); ++k) {
@@ -389,9 +396,12 @@ void World::adopt_found_lists() {
   pairs_.rebuild(scratch_pairs_, beads_.size());
   walls_.rebuild(scratch_walls_, beads_.size());
   runs_.clear();  // the thread runs are cut anew for these lists
+  find_block_reach();
+  next_moves_known_ = false;  // (measured against the last build)
 }
 
 void World::update_contacts_and_forces() {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   const double t0 = omp_get_wtime();
   const int threads = omp_get_max_threads();
   cut_thread_runs(threads);
@@ -409,11 +419,26 @@ void World::prepare_force_stage(int threads) {
   sums_in_slots_.resize(beads_.size());
 }
 
-double World::forces_run(int me, int team, bool centres_copied) {
+double World::forces_run(int me, int team, bool centres_copied, SweepPipeline* pipe) {
   // The slot laws are chosen here, once per thread and step, so the loop has them inlined.
   return std::visit(
-      [&](const auto& rolling, const auto& cohesion) { return forces_run_with(rolling, cohesion, me, team, centres_copied); },
+      [&](const auto& rolling, const auto& cohesion) {
+        return forces_run_with(rolling, cohesion, me, team, centres_copied, pipe);
+      },
       settings_.model.rolling, settings_.model.cohesion);
+}
+
+void World::find_block_reach() {
+  const std::size_t n = beads_.size(), blocks = (n + kForceBlock - 1) / kForceBlock;
+  block_reach_.resize(blocks);
+  std::size_t reach = 0;
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t i1 = std::min(n, (block + 1) * kForceBlock);
+    for (std::size_t i = block * kForceBlock; i < i1; ++i)  // (a bead's last pair has its farthest partner)
+      if (pairs_.first_start[i + 1] > pairs_.first_start[i])
+        reach = std::max(reach, static_cast<std::size_t>(pairs_.pair[pairs_.first_start[i + 1] - 1].second) + 1);
+    block_reach_[block] = std::max(reach, i1);
+  }
 }
 
 void World::cut_thread_runs(int threads) {
@@ -440,7 +465,7 @@ void World::cut_thread_runs(int threads) {
 
 template <class Rolling, class Cohesion>
 double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, int me, int team,
-                              bool centres_copied) {
+                              bool centres_copied, SweepPipeline* pipe) {
   // Each bead (thread me's run of blocks of beads) evaluates its own pairs (those where it is
   // the first bead, i < j) and its wall candidates, and sums them at once; the other side of
   // each pair is summed into the second bead as the sweep meets it, or, for a bead near a cut
@@ -496,6 +521,22 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   const bool prefetch = settings_.prefetch_partners;
   const std::size_t run_begin = std::min(n, first_block * kForceBlock), run_end = std::min(n, last_block * kForceBlock);
   std::size_t slots_end = run_begin;  // one past its last bead in slots
+  // The pipelined sweep (SweepPipeline): this run's head first, the beads that the pairs of the
+  // runs below read (those below the reach of the block before the run; its beads in slots
+  // among them), then the flag that lets those runs read them.
+  const Drift drift(b, dt, packed);
+  const ClosingKick close = closing_kick();
+  // (Its counters and results in locals, kept in registers: through pipe, which the compiler
+  // must assume the bead arrays' stores may change, every bead reloaded and stored them.)
+  std::size_t drifted = run_begin;  // this run's beads [run_begin, drifted) are drifted
+  bool above_waited = false;
+  VelocityChecks checks;
+  LargestMoves next_moves;
+  if (pipe) {
+    const std::size_t head_end = first_block > 0 ? std::min(run_end, block_reach_[first_block - 1]) : run_begin;
+    for (; drifted < head_end; ++drifted) drift(drifted);
+    heads_drifted_.raise(me, pipe->token);
+  }
   std::size_t fetched = first_block * kForceBlock;  // second beads' lines requested up to here
   for (std::size_t block = first_block; block < last_block; ++block) {
     const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
@@ -507,6 +548,16 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
       prefetch_partners(b, packed, pairs_, sink, partners_reach(pairs_, i0, i2), fetched);
       prefetch_reach(pairs_, std::min(n, i2 + kForceBlock));
       prefetch_wall_slots(walls_, wall_start[i1], wall_start[i2]);
+    }
+    if (pipe) {  // every bead this block's pairs read, drifted (in other runs: their heads)
+      const std::size_t reach = block_reach_[block];
+      for (const std::size_t end = std::min(reach, run_end); drifted < end; ++drifted) drift(drifted);
+      if (reach > run_end && !above_waited) {
+        const double t = omp_get_wtime();
+        heads_drifted_.wait_above(me, team, pipe->token);
+        pipe->waited += omp_get_wtime() - t;
+        above_waited = true;
+      }
     }
     const std::size_t room = static_cast<std::size_t>(k1 - k0) + kLanes;
     if (scratch.touching.size() < room) {  // grows a few times, then never
@@ -571,6 +622,13 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
         b.torque[i] = t_i;
       }
     }
+    if (pipe)  // the closing kicks of the block's complete beads: no later pair reads them
+      for (std::size_t i = i0; i < i1; ++i)
+        if (!in_slots[i]) close(i, checks, next_moves);
+  }
+  if (pipe) {
+    pipe->checks = checks;
+    pipe->next_moves = next_moves;
   }
   scratch.run_first = run_begin;
   scratch.run_last = run_end;
@@ -657,6 +715,7 @@ double World::queue_wall_contacts(const Eigen::Vector3d& wall_spin, std::size_t 
 }
 
 void World::accumulate_forces() {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   const double t0 = omp_get_wtime();
   cut_thread_runs(omp_get_max_threads());
 #pragma omp parallel
@@ -699,32 +758,44 @@ void World::integrate_velocities() {
   const double t0 = omp_get_wtime();
   cut_thread_runs(omp_get_max_threads());
   VelocityChecks checks;
-#pragma omp parallel
+  LargestMoves next;
+#pragma omp parallel reduction(largest_moves : next)
   {
-    const VelocityChecks mine = integrate_velocities_run(omp_get_thread_num(), omp_get_num_threads());
+    const VelocityChecks mine = integrate_velocities_run(omp_get_thread_num(), omp_get_num_threads(), next);
 #pragma omp critical(tumble_velocity_checks)
     checks.merge(mine);
   }
   adopt_checks(checks);
+  adopt_next_moves(next);
   times_.integrate += omp_get_wtime() - t0;
 }
 
-World::VelocityChecks World::integrate_velocities_run(int me, int team, KickBeads which) {
-  const double h = 0.5 * settings_.time_step_s;
+ClosingKick World::closing_kick() {
+  // The next step's drift ends at time_ + dt: its move check's frame is the drum's then.
+  const std::size_t n = beads_.size();
+  const double dt = settings_.time_step_s;
+  const bool per_bead = settings_.per_bead_skin.enabled;
+  const bool predict = x_at_build_.size() == n && (!per_bead || bead_skin_.size() == n);
+  const MoveMeasure next{x_at_build_.data(), per_bead ? bead_skin_.data() : nullptr,
+                         per_bead ? move_frame(time_ + dt) : MoveFrame{}};
+  return ClosingKick{HalfKick(beads_, 0.5 * dt), beads_.x.data(), beads_.radius.data(), settings_.containment, dt,
+                     predict, next};
+}
+
+void World::adopt_next_moves(const LargestMoves& next) {
+  next_moves_ = next;
+  const std::size_t n = beads_.size();
+  next_moves_known_ = x_at_build_.size() == n && (!settings_.per_bead_skin.enabled || bead_skin_.size() == n);
+}
+
+VelocityChecks World::integrate_velocities_run(int me, int team, LargestMoves& next_moves, KickBeads which) {
   auto& b = beads_;
-  // observe()'s checks are found in the same pass: the first bead with a non-finite state and
-  // whether any bead left the drum.
-  const Containment& box = settings_.containment;
   VelocityChecks checks;
   const double start = omp_get_wtime();
   const auto [first, run_last] = runs_.beads(me, team, b.size());
   // (Those summed from slots lie below slots_end, as in accumulate_run.)
   const std::size_t last = which == KickBeads::InSlots ? slots_end(me, first, run_last) : run_last;
-  const HalfKick kick(b, h);
-  const Eigen::Vector3d* x = b.x.data();
-  const Eigen::Vector3d* v = b.v.data();
-  const Eigen::Vector3d* w = b.w.data();
-  const double* radius = b.radius.data();
+  const ClosingKick kick = closing_kick();
   // Every bead, or those whose flag from the force stage just run is want (0: complete after
   // it, 1: summed from their slots); the force stage sized and set the flags for every bead.
   const std::uint8_t* in_slots = sums_in_slots_.data();
@@ -732,11 +803,7 @@ World::VelocityChecks World::integrate_velocities_run(int me, int team, KickBead
   const std::uint8_t want = which == KickBeads::InSlots ? 1 : 0;
   for (std::size_t i = first; i < last; ++i) {
     if (!every && in_slots[i] != want) continue;
-    kick(i);
-    // a - a is 0 for a finite a and NaN otherwise: one test for the nine values, no branch.
-    const double probe = ((x[i] - x[i]) + (v[i] - v[i]) + (w[i] - w[i])).sum();
-    if (std::isnan(probe)) checks.first_non_finite = std::min<std::int64_t>(checks.first_non_finite, i);
-    if (box.radius_m > 0 && outside_drum(x[i], radius[i])) checks.any_outside = true;
+    kick(i, checks, next_moves);
   }
   add_run_seconds(me, omp_get_wtime() - start);
   return checks;
@@ -748,11 +815,7 @@ void World::adopt_checks(const VelocityChecks& checks) {
 }
 
 bool World::outside_drum(const Eigen::Vector3d& x, double radius) const {
-  // More than one diameter outside the containment cylinder.
-  const Containment& box = settings_.containment;
-  const double margin = 2 * radius;
-  const double limit = box.radius_m + margin;
-  return x.x() * x.x() + x.y() * x.y() > limit * limit || std::abs(x.z()) > box.half_depth_m + margin;
+  return outside_containment(settings_.containment, x, radius);
 }
 
 StepProblem World::observe() {
@@ -838,6 +901,7 @@ StepProblem World::observe() {
 }
 
 void World::remove_lost_beads(const std::vector<std::uint8_t>& keep) {
+  next_moves_known_ = false;  // (the next move check no longer holds)
   for (std::size_t i = 0; i < keep.size(); ++i)
     if (!keep[i]) lost_ids_.push_back(beads_.id[i]);
   const std::vector<int> map = beads_.compact(keep);
@@ -867,6 +931,7 @@ WorldDiagnostics World::diagnostics() const {
   d.max_overlap_ratio = last_max_overlap_;
   d.beads_lost = static_cast<std::int64_t>(lost_ids_.size());
   d.rebuilds = rebuilds_;
+  d.pipelined_steps = pipelined_steps_;
   d.stability = contact_stability();
   return d;
 }

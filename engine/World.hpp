@@ -13,6 +13,9 @@
 //   integrate_velocities     v += F/m dt/2 (and spin)
 //   observe                  NaN, overlap and escape checks; lost beads removed
 // Velocity-dependent laws see the half-step velocities.
+// step() runs a step that builds no lists as one pipelined sweep over the beads (the drift a
+// slab ahead of the force stage, the closing kick right behind it; run_stages_of_step), with
+// the same operations per bead as the stages called one by one: the same bits.
 #include "contact/Material.hpp"
 #include "contact/PairTable.hpp"
 #include "engine/BeadState.hpp"
@@ -22,6 +25,7 @@
 #include "engine/DrumMotion.hpp"
 #include "engine/LargestMoves.hpp"
 #include "engine/ThreadRuns.hpp"
+#include "engine/VerletKicks.hpp"
 #include "engine/WallBatch.hpp"
 #include "engine/PackedPosition.hpp"
 #include "engine/RunFlags.hpp"
@@ -63,6 +67,7 @@ struct WorldDiagnostics {
   double max_overlap_ratio = 0;     // largest overlap over the smaller diameter, last step
   std::int64_t beads_lost = 0;      // removed since the start
   std::int64_t rebuilds = 0;        // candidate-list rebuilds since the start
+  std::int64_t pipelined_steps = 0; // steps run as one pipelined sweep since the start (World.hpp)
   ContactStability stability;       // the step against the stiffest contacts (ContactStability.hpp)
 };
 
@@ -136,6 +141,8 @@ class World {
   // The second sides summed in the sweep, or all in their slots (engine/SecondSideSink.hpp);
   // the same bits either way.
   void set_second_sides_in_sweep(bool on) { settings_.second_sides_in_sweep = on; }
+  // The pipelined sweep on or off (WorldSettings::pipelined_sweep); the same bits either way.
+  void set_pipelined_sweep(bool on) { settings_.pipelined_sweep = on; }
   // Zeroes the history (tangential and rolling springs) of every bead-wall contact; the
   // contacts stay, and build their springs anew from the next step.
   void forget_wall_histories();
@@ -177,23 +184,34 @@ class World {
   void prepare_force_stage(int threads);        // per-thread scratch and the centres' copy sized
   // Returns the largest overlap ratio. centres_copied: the team wrote packed_ for the present
   // centres and passed a barrier since (else it copies them and holds a barrier).
-  double forces_run(int me, int team, bool centres_copied);
-  template <class Rolling, class Cohesion>
-  double forces_run_with(const Rolling& rolling, const Cohesion& cohesion, int me, int team, bool centres_copied);
-  void accumulate_run(int me, int team);
-  // What integrate_velocities finds for observe(), per thread and merged.
-  struct VelocityChecks {
-    std::int64_t first_non_finite = std::numeric_limits<std::int64_t>::max();  // bead index
-    bool any_outside = false;
-    void merge(const VelocityChecks& o) {
-      first_non_finite = std::min(first_non_finite, o.first_non_finite);
-      any_outside = any_outside || o.any_outside;
-    }
+  // The pipelined sweep of thread me's run (run_stages_of_step): first its head (its beads
+  // that the pairs of the threads below read) is drifted, then before each block's pairs the
+  // beads up to the block's reach (find_block_reach), and right after each bead's sum, if it
+  // is complete (not in slots), its closing kick. One pass over the beads where the stages
+  // one by one make three (in a bed larger than the caches, three reads from memory).
+  struct SweepPipeline {
+    std::uint64_t token = 0;     // the step's, for heads_drifted_
+    double waited = 0;           // s, waiting for the heads of the threads above
+    VelocityChecks checks;       // the closing kicks' (ClosingKick)
+    LargestMoves next_moves;     // ... and the next step's move check
   };
+  // pipe: the pipelined sweep's drift and closing kick in the force stage (nullptr: neither).
+  double forces_run(int me, int team, bool centres_copied, SweepPipeline* pipe = nullptr);
+  template <class Rolling, class Cohesion>
+  double forces_run_with(const Rolling& rolling, const Cohesion& cohesion, int me, int team, bool centres_copied,
+                         SweepPipeline* pipe);
+  // One past the farthest second bead of the pairs of blocks [0, block] (blocks of kForceBlock
+  // beads; a prefix maximum, found once per list build): the drift must have reached it before
+  // the force stage evaluates that block's pairs.
+  void find_block_reach();
+  void accumulate_run(int me, int team);
   // The closing kick of thread me's run: every bead, or those whose sums were complete after
   // the force stage (not in slots), or those summed from their slots (accumulate_run).
   enum class KickBeads { All, SumsComplete, InSlots };
-  VelocityChecks integrate_velocities_run(int me, int team, KickBeads which = KickBeads::All);
+  // next_moves: where the next step's move check goes (VerletKicks.hpp, ClosingKick).
+  VelocityChecks integrate_velocities_run(int me, int team, LargestMoves& next_moves, KickBeads which = KickBeads::All);
+  ClosingKick closing_kick();  // for the beads' present state, lists and drum
+  void adopt_next_moves(const LargestMoves& next);  // the team's, merged: next_moves_
   void adopt_checks(const VelocityChecks& checks);
   // Cuts runs_ for a team of threads, unless it is cut for them and the present lists.
   void cut_thread_runs(int threads);
@@ -221,6 +239,11 @@ class World {
   double angle_at_build_ = 0;
   LargestMoves moves_;            // the two largest moves since the last build ...
   bool moves_known_ = false;   // ... as found by the last integrate_positions()
+  // The next step's move check, found by the last closing kick (ClosingKick), and whether it
+  // holds: anything that changes the state, the lists, the step or the drum since forgets it.
+  LargestMoves next_moves_;
+  bool next_moves_known_ = false;
+  std::vector<std::size_t> block_reach_;  // find_block_reach(), for these lists
   std::int64_t first_non_finite_ = std::numeric_limits<std::int64_t>::max();  // from integrate_velocities()
   bool any_outside_ = false;      // a bead left the drum (integrate_velocities())
   double max_wall_reach_ = 0;
@@ -229,6 +252,7 @@ class World {
   std::int64_t step_ = 0;
   double last_max_overlap_ = 0;
   std::int64_t rebuilds_ = 0;
+  std::int64_t pipelined_steps_ = 0;
   std::vector<std::int64_t> lost_ids_;
   StageTimes times_;
   // Per thread, the force stage's block buffers (touching pairs of a block of beads and their
@@ -260,6 +284,8 @@ class World {
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
   std::vector<LargestMoves> run_moves_;  // run_stages_of_step(): each thread's two largest moves
   std::vector<double> run_worst_;        // ... and its largest overlap ratio
+  std::vector<LargestMoves> run_next_moves_;  // ... and its beads' next move check
+  RunFlags heads_drifted_;               // ... each thread's head drifted (SweepPipeline)
   RunFlags forces_done_;                 // ... each thread's force stage done, this step
   // ... the step's token for forces_done_: a count of its own, not step_, which a restored
   // state can set back (a flag left from a later step must never read as raised).

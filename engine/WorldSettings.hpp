@@ -33,6 +33,9 @@ struct WorldSettings {
   bool second_sides_in_sweep = true;  // the force stage sums the pairs' second sides into the
                                       // beads as it meets them; false: every bead's go to its
                                       // slots (the same bits; engine/SecondSideSink.hpp)
+  bool pipelined_sweep = true;  // a step that builds no lists drifts each bead just ahead of the
+                                // force stage's need and kicks it right after its sum, in one
+                                // pass (the same bits as the stages one by one; World.hpp)
 };
 
 }  // namespace tumble

@@ -54,6 +54,9 @@ TEST(StepInOneRegion, EqualsTheStagesCalledOneByOne) {
     EXPECT_GT(staged.diagnostics().rebuilds - builds_before, 10);
     EXPECT_LT(staged.diagnostics().rebuilds - builds_before, 700);
     EXPECT_GT(fused.diagnostics().bead_contacts, 50);
+    // Most of the region's steps ran as the pipelined sweep; the stages one by one never do.
+    EXPECT_GT(fused.diagnostics().pipelined_steps, 400);
+    EXPECT_EQ(staged.diagnostics().pipelined_steps, 0);
   }
 }
 
@@ -95,6 +98,51 @@ TEST(StepInOneRegion, ThePartnerPrefetchChangesNoBit) {
 TEST(StepInOneRegion, TheSecondSidesSummedInTheSweepChangeNoBit) {
   ASSERT_TRUE(WorldSettings{}.second_sides_in_sweep);  // the default
   expect_same_bits_with([](World& w) { w.set_second_sides_in_sweep(false); }, true);
+}
+
+// The pipelined sweep (World::run_stages_of_step: the drift just ahead of the force stage, the
+// closing kick right behind it) runs the same bits as the stages in passes of their own, on 1
+// and 2 threads (where the upper run's head is drifted first), through list builds and bead
+// reorders; the staged step's forces are the same too.
+TEST(StepInOneRegion, ThePipelinedSweepChangesNoBit) {
+  ASSERT_TRUE(WorldSettings{}.pipelined_sweep);  // the default
+  expect_same_bits_with([](World& w) { w.set_pipelined_sweep(false); }, true);
+  omp_set_num_threads(2);
+  World w = drum_bed_world(5);
+  for (int s = 0; s < 300; ++s) ASSERT_FALSE(w.step());
+  EXPECT_GT(w.diagnostics().pipelined_steps, 150);
+  w.set_pipelined_sweep(false);
+  const std::int64_t before = w.diagnostics().pipelined_steps;
+  for (int s = 0; s < 50; ++s) ASSERT_FALSE(w.step());
+  EXPECT_EQ(w.diagnostics().pipelined_steps, before);
+}
+
+// A pipelined step takes its move check from the last closing kick (ClosingKick), found for
+// the step length and drum of that moment. A driver that changes the step or the drum between
+// steps must get what the stages one by one give: the same list builds and the same bits.
+TEST(StepInOneRegion, AStepOrDrumChangedBetweenStepsIsNotJudgedByAnOldMoveCheck) {
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    World fused = drum_bed_world(7), staged = drum_bed_world(7);
+    staged.set_pipelined_sweep(false);
+    const double dt = fused.settings().time_step_s;
+    for (int s = 0; s < 600; ++s) {
+      for (World* w : {&fused, &staged}) {
+        if (s % 7 == 3) w->set_time_step(s % 2 ? 2.5 * dt : 0.4 * dt);
+        if (s % 50 == 25) {
+          DrumMotion m;
+          m.speed_rpm = s % 100 == 25 ? 300 : 30;
+          w->set_drum_motion(m);
+        }
+        ASSERT_FALSE(w->step()) << s;
+      }
+    }
+    EXPECT_GT(fused.diagnostics().pipelined_steps, 100);
+    EXPECT_EQ(fused.diagnostics().rebuilds, staged.diagnostics().rebuilds) << threads << " threads";
+    EXPECT_TRUE(same_bits(fused.beads().x, staged.beads().x)) << threads << " threads";
+    EXPECT_TRUE(same_bits(fused.beads().v, staged.beads().v)) << threads << " threads";
+  }
+  omp_set_num_threads(2);
 }
 
 // The team's waits (StageTimes::team_wait): none on one thread; on two, more than nothing and
