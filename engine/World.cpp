@@ -772,10 +772,9 @@ void World::integrate_velocities() {
 
 ClosingKick World::closing_kick() {
   // The next step's drift ends at time_ + dt: its move check's frame is the drum's then.
-  const std::size_t n = beads_.size();
   const double dt = settings_.time_step_s;
   const bool per_bead = settings_.per_bead_skin.enabled;
-  const bool predict = x_at_build_.size() == n && (!per_bead || bead_skin_.size() == n);
+  const bool predict = moves_measurable();
   const MoveMeasure next{x_at_build_.data(), per_bead ? bead_skin_.data() : nullptr,
                          per_bead ? move_frame(time_ + dt) : MoveFrame{}};
   return ClosingKick{HalfKick(beads_, 0.5 * dt), beads_.x.data(), beads_.radius.data(), settings_.containment, dt,
@@ -784,8 +783,12 @@ ClosingKick World::closing_kick() {
 
 void World::adopt_next_moves(const LargestMoves& next) {
   next_moves_ = next;
+  next_moves_known_ = moves_measurable();
+}
+
+bool World::moves_measurable() const {
   const std::size_t n = beads_.size();
-  next_moves_known_ = x_at_build_.size() == n && (!settings_.per_bead_skin.enabled || bead_skin_.size() == n);
+  return x_at_build_.size() == n && (!settings_.per_bead_skin.enabled || bead_skin_.size() == n);
 }
 
 VelocityChecks World::integrate_velocities_run(int me, int team, LargestMoves& next_moves, KickBeads which) {

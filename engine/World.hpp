@@ -212,6 +212,8 @@ class World {
   VelocityChecks integrate_velocities_run(int me, int team, LargestMoves& next_moves, KickBeads which = KickBeads::All);
   ClosingKick closing_kick();  // for the beads' present state, lists and drum
   void adopt_next_moves(const LargestMoves& next);  // the team's, merged: next_moves_
+  // Whether the beads' moves can be measured: the lists have build positions (and skins).
+  bool moves_measurable() const;
   void adopt_checks(const VelocityChecks& checks);
   // Cuts runs_ for a team of threads, unless it is cut for them and the present lists.
   void cut_thread_runs(int threads);
