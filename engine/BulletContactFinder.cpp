@@ -147,10 +147,7 @@ class NearTriangles final : public btTriangleCallback {
   bool beyond_flat_edges(const ClosestPoint& cp, int tri, double d2) const {
     const std::uint8_t edges = feature_edges(cp.feature);
     if (edges == 0 || (open_edges_[tri] & edges) != 0) return false;
-    const Eigen::Vector3d v = p_ - cp.point;
-    const double along = v.dot(prisms_[tri].normal);
-    const double across2 = d2 - along * along;  // the squared in-plane offset
-    return across2 > 1e-18 * d2;               // more than 1e-9 rad of tilt
+    return off_the_normal(p_ - cp.point, prisms_[tri].normal, d2);
   }
   const TriangleMesh& mesh_;
   const TrianglePrism* prisms_;

@@ -41,6 +41,21 @@ bool flat_patch_around(const TriangleMesh& mesh, const std::vector<TrianglePrism
                        const std::vector<std::uint8_t>& open_edges, const int* tris, int count,
                        const Eigen::Vector3d& p, double reach_m);
 
+// Whether a bead centre p lies off the normal through a closest point of a triangle, as the
+// triangles' own contact path asks of a point found on flat edges only (BulletContactFinder):
+// such a point is dropped when p does not project onto it (a coplanar neighbour beyond is
+// nearer). v = p - point, d2 = |v|^2 (> 0), normal: the triangle's unit normal. Rounding
+// leaves a point that p projects onto some ulps of the coordinates off the normal (about 1e-13
+// rad of tilt for millimetre distances 0.15 m from the origin); an in-plane offset below 1e-9
+// of the distance (1e-9 rad) counts as on it, so such a point is kept even where both
+// triangles of an edge find it on their edge. The offset is the in-plane part of v itself:
+// d2 - (v.n)^2 would cancel to rounding of d2's last bits, 1e-8 rad (it dropped 37 % of such
+// points until 21 December; FlatPatch test ACentreOnTheNormal...).
+inline bool off_the_normal(const Eigen::Vector3d& v, const Eigen::Vector3d& normal, double d2) {
+  const Eigen::Vector3d across = v - v.dot(normal) * normal;  // the in-plane offset
+  return across.squaredNorm() > 1e-18 * d2;
+}
+
 // A candidate's triangle list that stands for a flat patch holds one entry: flat_patch_entry(t),
 // t being the patch's first listed triangle (its plane is the patch's). Mesh triangle indices
 // are >= 0, so the entry (~t, < 0) cannot be taken for a triangle.

@@ -774,7 +774,7 @@ ClosingKick World::closing_kick() {
   // The next step's drift ends at time_ + dt: its move check's frame is the drum's then.
   const double dt = settings_.time_step_s;
   const bool per_bead = settings_.per_bead_skin.enabled;
-  const bool predict = moves_measurable();
+  const bool predict = predicts_next_moves();
   const MoveMeasure next{x_at_build_.data(), per_bead ? bead_skin_.data() : nullptr,
                          per_bead ? move_frame(time_ + dt) : MoveFrame{}};
   return ClosingKick{HalfKick(beads_, 0.5 * dt), beads_.x.data(), beads_.radius.data(), settings_.containment, dt,
@@ -783,7 +783,13 @@ ClosingKick World::closing_kick() {
 
 void World::adopt_next_moves(const LargestMoves& next) {
   next_moves_ = next;
-  next_moves_known_ = moves_measurable();
+  next_moves_known_ = predicts_next_moves();
+}
+
+bool World::predicts_next_moves() const {
+  // Only the pipelined sweep reads the next step's move check (run_stages_of_step): with it
+  // off, the closing kicks skip the next drift's arithmetic.
+  return settings_.pipelined_sweep && moves_measurable();
 }
 
 bool World::moves_measurable() const {

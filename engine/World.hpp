@@ -142,7 +142,10 @@ class World {
   // the same bits either way.
   void set_second_sides_in_sweep(bool on) { settings_.second_sides_in_sweep = on; }
   // The pipelined sweep on or off (WorldSettings::pipelined_sweep); the same bits either way.
-  void set_pipelined_sweep(bool on) { settings_.pipelined_sweep = on; }
+  void set_pipelined_sweep(bool on) {
+    settings_.pipelined_sweep = on;
+    next_moves_known_ = false;  // (found, or not, under the other setting)
+  }
   // Zeroes the history (tangential and rolling springs) of every bead-wall contact; the
   // contacts stay, and build their springs anew from the next step.
   void forget_wall_histories();
@@ -214,6 +217,7 @@ class World {
   void adopt_next_moves(const LargestMoves& next);  // the team's, merged: next_moves_
   // Whether the beads' moves can be measured: the lists have build positions (and skins).
   bool moves_measurable() const;
+  bool predicts_next_moves() const;  // the closing kicks find the next step's move check
   void adopt_checks(const VelocityChecks& checks);
   // Cuts runs_ for a team of threads, unless it is cut for them and the present lists.
   void cut_thread_runs(int threads);

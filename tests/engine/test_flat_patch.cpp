@@ -266,3 +266,36 @@ TEST(FlatPatch, ContactsAtABoundaryOfAFlatPlateAreKept) {
     EXPECT_NEAR(hits.hit[0].overlap, 1e-4, 1e-15) << "centre " << k;
   }
 }
+
+TEST(FlatPatch, ACentreOnTheNormalThroughAnEdgePointIsOnItDespiteRounding) {
+  // The rule that drops a closest point on flat edges when the centre does not project onto
+  // it (off_the_normal) must keep the point when the centre does: on a tilted plate's inner
+  // edges neither triangle need find the point inside its face. 20,000 centres on the normals
+  // through points of the edges of turned plates, at 0.05 to 0.95 mm: none is off; centres
+  // 1e-6 of the distance aside (a millionth of a radian) all are. (Found as d2 - along^2,
+  // the offset was rounding of d2's last bits: 7,358 of the 20,000 were off.)
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int off = 0, aside_kept = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.rotate(Eigen::AngleAxisd(3 * u(rng), Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized()));
+    pose.pretranslate(Eigen::Vector3d(0.3 * u(rng) - 0.15, 0.3 * u(rng) - 0.15, 0.05 * u(rng)));
+    const TriangleMesh plate = tilted_plate(0.01, 2, pose);
+    const std::vector<TrianglePrism> prisms = prisms_of(plate);
+    const int tri = static_cast<int>(u(rng) * 7.999);
+    const TrianglePrism& prism = prisms[tri];
+    const auto& t = plate.triangles[tri];
+    const double s = u(rng);
+    const Eigen::Vector3d point = plate.vertices[t[0]] + s * (plate.vertices[t[1]] - plate.vertices[t[0]]);
+    const double height = 5e-5 + 9e-4 * u(rng);
+    const Eigen::Vector3d centre = point + height * prism.normal;
+    const Eigen::Vector3d v = centre - point;
+    off += off_the_normal(v, prism.normal, v.squaredNorm());
+    const Eigen::Vector3d in_plane = (plate.vertices[t[1]] - plate.vertices[t[0]]).normalized();
+    const Eigen::Vector3d w = v + 1e-6 * height * in_plane;
+    aside_kept += !off_the_normal(w, prism.normal, w.squaredNorm());
+  }
+  EXPECT_EQ(off, 0);
+  EXPECT_EQ(aside_kept, 0);
+}
