@@ -118,6 +118,13 @@ double World::walls_skin() const {
   return p.enabled ? p.wall_m : settings_.finder.skin_m;
 }
 
+void World::set_reorder_every_rebuilds(int every) {
+  if (every < 0)
+    throw std::invalid_argument("set_reorder_every_rebuilds: every " + std::to_string(every) +
+                                " list builds; allowed: 0 (never) or more");
+  settings_.reorder_every_rebuilds = every;
+}
+
 void World::forget_wall_histories() {
   for (auto& slots : walls_.slots)
     for (auto& slot : slots) slot.history = ContactHistory{};

@@ -150,6 +150,11 @@ class World {
   // contacts stay, and build their springs anew from the next step.
   void forget_wall_histories();
 
+  // How often the engine sorts the beads by grid cell (WorldSettings::reorder_every_rebuilds):
+  // at every this many list builds, counted from the first; 0 = never. Between steps, for a
+  // driver or a benchmark; changes only the order of sums. Throws on a negative count.
+  void set_reorder_every_rebuilds(int every);
+
   // Reorders the beads in memory (bead order[k] becomes bead k; ids stay) and remaps every
   // contact and its history. The engine does this itself by grid cell (settings); public for
   // benchmarks that measure what memory order costs.

@@ -111,3 +111,25 @@ TEST(BeadOrder, AfterACellReorderTheBeadsAreInCellOrderWithTheLongestExtentSlowe
   EXPECT_LT(widest, two_slabs);
   EXPECT_GT(per_slab.size(), 2u);  // the bound says something: more than two slabs
 }
+
+TEST(BeadOrder, TheReorderIntervalIsSetBetweenSteps) {
+  // Never (0): the beads stay in their insertion order through many list builds; every build
+  // (1): the next build sorts them by cell. A negative interval is refused.
+  World w = make_bed();
+  w.set_reorder_every_rebuilds(0);
+  std::vector<std::int64_t> ids0(w.beads().id.begin(), w.beads().id.end());
+  const std::int64_t builds0 = w.diagnostics().rebuilds;
+  for (int s = 0; s < 300; ++s) ASSERT_FALSE(w.step());
+  ASSERT_GT(w.diagnostics().rebuilds - builds0, 2);
+  EXPECT_EQ(std::vector<std::int64_t>(w.beads().id.begin(), w.beads().id.end()), ids0);
+  std::vector<int> identity(w.beads().size());
+  std::iota(identity.begin(), identity.end(), 0);
+  ASSERT_NE(w.cell_order(), identity);
+  w.set_reorder_every_rebuilds(1);
+  for (const std::int64_t builds = w.diagnostics().rebuilds; w.diagnostics().rebuilds < builds + 2;)
+    ASSERT_FALSE(w.step());
+  EXPECT_NE(std::vector<std::int64_t>(w.beads().id.begin(), w.beads().id.end()), ids0);
+  EXPECT_EQ(w.settings().reorder_every_rebuilds, 1);
+  EXPECT_THROW(w.set_reorder_every_rebuilds(-1), std::invalid_argument);
+  EXPECT_EQ(w.settings().reorder_every_rebuilds, 1);
+}
