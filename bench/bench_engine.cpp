@@ -89,6 +89,7 @@ struct BenchOptions {
   std::vector<std::string> prefetch;  // the force stage's partner prefetch, on and/or off, in turn
   std::vector<std::string> second_sides;  // where the force stage sums second sides, in turn: sweep, slots
   std::vector<std::string> step_sweeps;   // how a step that builds no lists runs, in turn: pipelined, staged
+  std::vector<int> reorders;              // reorder_every_rebuilds values measured in turn (none: the scene's)
   std::vector<int> one_thread_cpus;  // each 1-thread measurement once on each of these CPUs (none: unpinned)
 };
 
@@ -107,6 +108,7 @@ struct SkinChoice {
   bool prefetch = true;               // WorldSettings::prefetch_partners
   bool second_sides_in_sweep = true;  // WorldSettings::second_sides_in_sweep
   bool pipelined = true;              // WorldSettings::pipelined_sweep
+  int reorder = -1;                   // WorldSettings::reorder_every_rebuilds (-1: the scene's)
 };
 
 // A measurement's key: (scene, team, skin choice), indices into run()'s lists.
@@ -163,6 +165,12 @@ int main(int argc, char** argv) {
                  "default), staged (the stages one pass each), or pipelined,staged (the same bits)")
       ->delimiter(',')
       ->check(CLI::IsMember({"pipelined", "staged"}));
+  app.add_option("--reorders", o.reorders,
+                 "how often the beads are sorted by cell (every this many list builds), measured in turn with every "
+                 "other setting: e.g. 50,1 (the same physics; a setting's measurement starts from the order the one "
+                 "before left)")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 1000000));
   app.add_option("--one-thread-cpus", o.one_thread_cpus,
                  "run each 1-thread measurement once on each of these CPUs, held there (e.g. 0,1), and give every "
                  "team's speed-up against each and against their mean")
@@ -332,9 +340,13 @@ int run(BenchOptions o) {
   cross(o.prefetch, [](SkinChoice& c, const std::string& v) { c.prefetch = v == "on"; });
   cross(o.second_sides, [](SkinChoice& c, const std::string& v) { c.second_sides_in_sweep = v == "sweep"; });
   cross(o.step_sweeps, [](SkinChoice& c, const std::string& v) { c.pipelined = v == "pipelined"; });
+  std::vector<std::string> reorder_values;
+  for (const int r : o.reorders) reorder_values.push_back(std::to_string(r));
+  cross(reorder_values, [](SkinChoice& c, const std::string& v) { c.reorder = std::stoi(v); });
   for (SkinChoice& c : skins)
     c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch") +
-              (c.second_sides_in_sweep ? "" : ", second sides in slots") + (c.pipelined ? "" : ", staged");
+              (c.second_sides_in_sweep ? "" : ", second sides in slots") + (c.pipelined ? "" : ", staged") +
+              (c.reorder < 0 ? "" : c.reorder == 0 ? ", never sorted" : ", sorted every " + std::to_string(c.reorder) + " builds");
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
@@ -354,6 +366,7 @@ int run(BenchOptions o) {
           w.set_prefetch_partners(skins[c].prefetch);
           w.set_second_sides_in_sweep(skins[c].second_sides_in_sweep);
           w.set_pipelined_sweep(skins[c].pipelined);
+          if (skins[c].reorder >= 0) w.set_reorder_every_rebuilds(skins[c].reorder);
           omp_set_num_threads(t);
           std::unique_ptr<CpuPin> pin;
           if (teams[team].cpu >= 0) {

@@ -52,6 +52,16 @@ grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, second sides in slots \| [0-9.]+
 bad=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --second-sides heap 2>&1)
 [ $? -ne 0 ] || fail "--second-sides heap should fail: $bad"
 
+# The sort interval in turn (World::set_reorder_every_rebuilds, tested in BeadOrder.*): a row
+# each, labelled, and a negative interval refused.
+out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --warmup-steps 5 \
+  --reorders 1,0 2>&1) || fail "--reorders 1,0: exit $?: $out"
+[ "$(grep -c '^| bench-drum100 | 2734 | 1 |' <<<"$out")" -eq 2 ] || fail "--reorders 1,0: expected 2 rows"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, sorted every 1 builds \| [0-9.]+ \|$' <<<"$out" || fail "no row sorted at every build"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, never sorted \| [0-9.]+ \|$' <<<"$out" || fail "no row never sorted"
+bad=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --reorders -1 2>&1)
+[ $? -ne 0 ] || fail "--reorders -1 should fail: $bad"
+
 # Teams of one held to a CPU: a row per CPU, and the speed-ups against each and their mean.
 cpu=$(taskset -pc $$ 2>/dev/null | sed -E 's/.*: *([0-9]+).*/\1/')
 out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1,2 --warmup-steps 5 \
