@@ -21,6 +21,11 @@
 namespace tumble {
 
 namespace {
+
+// A reorder interval out of range (WorldSettings::reorder_every_rebuilds), as an error names it.
+std::string reorder_interval_error(int every) {
+  return "reorder_every_rebuilds " + std::to_string(every) + " list builds; allowed: 0 (never) or more";
+}
 constexpr double kSlotMatchCos = 0.7071;  // a wall contact keeps its history if its normal
                                           // turned less than 45 degrees since the last step
 
@@ -31,6 +36,12 @@ World::World(const WorldSettings& settings, std::vector<Material> materials, Pai
       finder_(std::make_unique<BulletContactFinder>(settings.finder)) {
   if (!(settings_.time_step_s > 0)) throw std::invalid_argument("time step must be > 0");
   if (!(settings_.finder.skin_m > 0)) throw std::invalid_argument("skin must be > 0");
+  if (settings_.reorder_every_rebuilds < 0) throw std::invalid_argument(reorder_interval_error(settings_.reorder_every_rebuilds));
+  if (settings_.threads < 0)
+    throw std::invalid_argument("threads " + std::to_string(settings_.threads) + "; allowed: 0 (OpenMP's default) or more");
+  if (!(settings_.max_overlap_ratio > 0))
+    throw std::invalid_argument("max_overlap_ratio " + std::to_string(settings_.max_overlap_ratio) +
+                                "; allowed: above 0 (a fraction of the smaller diameter)");
   validate(settings_.per_bead_skin);
   finder_->set_skin(walls_skin());
   if (pair_table_.materials() != materials_.size())
@@ -119,9 +130,7 @@ double World::walls_skin() const {
 }
 
 void World::set_reorder_every_rebuilds(int every) {
-  if (every < 0)
-    throw std::invalid_argument("set_reorder_every_rebuilds: every " + std::to_string(every) +
-                                " list builds; allowed: 0 (never) or more");
+  if (every < 0) throw std::invalid_argument("set_reorder_every_rebuilds: " + reorder_interval_error(every));
   settings_.reorder_every_rebuilds = every;
 }
 
