@@ -26,6 +26,7 @@ namespace {
 std::string reorder_interval_error(int every) {
   return "reorder_every_rebuilds " + std::to_string(every) + " list builds; allowed: 0 (never) or more";
 }
+
 constexpr double kSlotMatchCos = 0.7071;  // a wall contact keeps its history if its normal
                                           // turned less than 45 degrees since the last step
 
