@@ -327,11 +327,11 @@ int run(BenchOptions o) {
   for (const PerBeadSkinSettings& p : per_bead) skins.push_back({first_settings.finder.skin_m, p, ""});
   if (skins.empty()) skins.push_back({first_settings.finder.skin_m, first_settings.per_bead_skin, ""});
   // Every setting so far with each of values, in turn (an empty list leaves them alone).
-  const auto cross = [&skins](const std::vector<std::string>& values, auto&& apply) {
+  const auto cross = [&skins](const auto& values, auto&& apply) {  // (a vector of any value type)
     if (values.empty()) return;
     std::vector<SkinChoice> each;
     for (const SkinChoice& c : skins)
-      for (const std::string& v : values) {
+      for (const auto& v : values) {
         each.push_back(c);
         apply(each.back(), v);
       }
@@ -340,9 +340,7 @@ int run(BenchOptions o) {
   cross(o.prefetch, [](SkinChoice& c, const std::string& v) { c.prefetch = v == "on"; });
   cross(o.second_sides, [](SkinChoice& c, const std::string& v) { c.second_sides_in_sweep = v == "sweep"; });
   cross(o.step_sweeps, [](SkinChoice& c, const std::string& v) { c.pipelined = v == "pipelined"; });
-  std::vector<std::string> reorder_values;
-  for (const int r : o.reorders) reorder_values.push_back(std::to_string(r));
-  cross(reorder_values, [](SkinChoice& c, const std::string& v) { c.reorder = std::stoi(v); });
+  cross(o.reorders, [](SkinChoice& c, int v) { c.reorder = v; });
   for (SkinChoice& c : skins)
     c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch") +
               (c.second_sides_in_sweep ? "" : ", second sides in slots") + (c.pipelined ? "" : ", staged") +
