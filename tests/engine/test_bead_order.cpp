@@ -133,24 +133,3 @@ TEST(BeadOrder, TheReorderIntervalIsSetBetweenSteps) {
   EXPECT_THROW(w.set_reorder_every_rebuilds(-1), std::invalid_argument);
   EXPECT_EQ(w.settings().reorder_every_rebuilds, 1);
 }
-
-TEST(BeadOrder, AWorldRefusesSettingsOutOfRangeAndNamesThem) {
-  // The scene reader refuses these too; a driver that builds its WorldSettings itself gets the
-  // same refusal from the engine, with the setting's name and what is allowed.
-  const auto refusal = [](auto&& change) {
-    try {
-      drum_bed_world(5, change);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  const std::string reorder = refusal([](WorldSettings& s) { s.reorder_every_rebuilds = -1; });
-  EXPECT_NE(reorder.find("reorder_every_rebuilds -1"), std::string::npos) << reorder;
-  EXPECT_NE(reorder.find("0 (never) or more"), std::string::npos) << reorder;
-  const std::string threads = refusal([](WorldSettings& s) { s.threads = -2; });
-  EXPECT_NE(threads.find("threads -2"), std::string::npos) << threads;
-  const std::string overlap = refusal([](WorldSettings& s) { s.max_overlap_ratio = 0; });
-  EXPECT_NE(overlap.find("max_overlap_ratio"), std::string::npos) << overlap;
-  EXPECT_EQ(refusal([](WorldSettings& s) { s.reorder_every_rebuilds = 0; }), "");  // never: allowed
-}

@@ -1,10 +1,13 @@
 // Run-time safety: beads that leave the drum are counted and removed; an overlap above 5 %
-// of a diameter or a NaN stops the step with a message naming the bead and the step.
+// of a diameter or a NaN stops the step with a message naming the bead and the step; settings out
+// of range are refused when the World is built, naming the setting.
 #include "TestWorlds.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 using namespace tumble;
 using namespace tumble::test;
@@ -80,4 +83,25 @@ TEST(Safety, NotANumberStopsNamingTheBead) {
   EXPECT_EQ(p.kind, StepProblem::Kind::NotANumber);
   EXPECT_EQ(p.bead_id, 6);
   EXPECT_NE(p.message.find("bead 6"), std::string::npos) << p.message;
+}
+
+TEST(Safety, AWorldRefusesSettingsOutOfRangeAndNamesThem) {
+  // The scene reader refuses these too; a driver that builds its WorldSettings itself gets the
+  // same refusal from the engine, with the setting's name and what is allowed.
+  const auto refusal = [](auto&& change) {
+    try {
+      drum_bed_world(5, change);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string reorder = refusal([](WorldSettings& s) { s.reorder_every_rebuilds = -1; });
+  EXPECT_NE(reorder.find("reorder_every_rebuilds -1"), std::string::npos) << reorder;
+  EXPECT_NE(reorder.find("0 (never) or more"), std::string::npos) << reorder;
+  const std::string threads = refusal([](WorldSettings& s) { s.threads = -2; });
+  EXPECT_NE(threads.find("threads -2"), std::string::npos) << threads;
+  const std::string overlap = refusal([](WorldSettings& s) { s.max_overlap_ratio = 0; });
+  EXPECT_NE(overlap.find("max_overlap_ratio"), std::string::npos) << overlap;
+  EXPECT_EQ(refusal([](WorldSettings& s) { s.reorder_every_rebuilds = 0; }), "");  // never: allowed
 }
