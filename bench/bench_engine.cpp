@@ -341,10 +341,14 @@ int run(BenchOptions o) {
   cross(o.second_sides, [](SkinChoice& c, const std::string& v) { c.second_sides_in_sweep = v == "sweep"; });
   cross(o.step_sweeps, [](SkinChoice& c, const std::string& v) { c.pipelined = v == "pipelined"; });
   cross(o.reorders, [](SkinChoice& c, int v) { c.reorder = v; });
+  const auto sort_label = [](int reorder) -> std::string {  // (-1: the scene's, not named)
+    if (reorder < 0) return "";
+    return reorder == 0 ? ", never sorted" : ", sorted every " + std::to_string(reorder) + " builds";
+  };
   for (SkinChoice& c : skins)
     c.label = label_of(c) + (c.prefetch ? "" : ", no prefetch") +
               (c.second_sides_in_sweep ? "" : ", second sides in slots") + (c.pipelined ? "" : ", staged") +
-              (c.reorder < 0 ? "" : c.reorder == 0 ? ", never sorted" : ", sorted every " + std::to_string(c.reorder) + " builds");
+              sort_label(c.reorder);
   std::map<Key, std::vector<double>> rate, cpu_rate;
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
