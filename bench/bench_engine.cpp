@@ -15,6 +15,7 @@
 //   each CPU's 1-thread rate and against their mean, round by round: on a machine whose cores
 //   differ in speed, the speed-up against one unpinned 1-thread run depends on the core it got.
 #include "bench/CpuAffinity.hpp"
+#include "bench/CutTraffic.hpp"
 #include "engine/OpenMpRuntime.hpp"
 #include "scenes/SceneReader.hpp"
 #include "scenes/Simulation.hpp"
@@ -500,6 +501,16 @@ int run(BenchOptions o) {
                 bed.scene.name.c_str());
     for (const double share : bed.sim->world().thread_shares()) std::printf(" %.3f", share);
     std::printf("\n");
+    const World& w = bed.sim->world();
+    const CutTraffic cut = cut_traffic(w.bead_pairs(), w.thread_run_firsts());
+    if (cut.team > 1)  // (bench/CutTraffic.hpp; bench/bench_lines prices a line)
+      std::printf("# %s: the cut of its last team (%d threads), per step: %lld candidate pairs across (%lld touching), "
+                  "%lld beads read from a run above (%lld lines), %lld beads summed from slots (%lld slot lines "
+                  "written across); %lld lines each way\n",
+                  bed.scene.name.c_str(), cut.team, static_cast<long long>(cut.cross_candidates),
+                  static_cast<long long>(cut.cross_touching), static_cast<long long>(cut.far_beads),
+                  static_cast<long long>(cut.far_lines), static_cast<long long>(cut.beads_in_slots),
+                  static_cast<long long>(cut.slot_lines), static_cast<long long>(cut.lines()));
   }
   return 0;
 }

@@ -86,6 +86,7 @@ class ThreadRuns {
   // Forgets the cut (the lists or the bead count changed).
   void clear() { threads_ = 0; }
   bool valid_for(std::size_t beads, int threads) const { return threads_ == threads && beads_ == beads; }
+  int threads() const { return threads_; }  // the team of the cut (0: none)
 
   // Blocks [first, last) of thread t (valid_for the team size).
   std::pair<std::size_t, std::size_t> blocks(int t) const { return {first_block_[t], first_block_[t + 1]}; }

@@ -22,11 +22,6 @@ namespace tumble {
 
 namespace {
 
-// A reorder interval out of range (WorldSettings::reorder_every_rebuilds), as an error names it.
-std::string reorder_interval_error(int every) {
-  return "reorder_every_rebuilds " + std::to_string(every) + " list builds; allowed: 0 (never) or more";
-}
-
 constexpr double kSlotMatchCos = 0.7071;  // a wall contact keeps its history if its normal
                                           // turned less than 45 degrees since the last step
 
@@ -35,15 +30,7 @@ constexpr double kSlotMatchCos = 0.7071;  // a wall contact keeps its history if
 World::World(const WorldSettings& settings, std::vector<Material> materials, PairTable pairs)
     : settings_(settings), materials_(std::move(materials)), pair_table_(std::move(pairs)),
       finder_(std::make_unique<BulletContactFinder>(settings.finder)) {
-  if (!(settings_.time_step_s > 0)) throw std::invalid_argument("time step must be > 0");
-  if (!(settings_.finder.skin_m > 0)) throw std::invalid_argument("skin must be > 0");
-  if (settings_.reorder_every_rebuilds < 0) throw std::invalid_argument(reorder_interval_error(settings_.reorder_every_rebuilds));
-  if (settings_.threads < 0)
-    throw std::invalid_argument("threads " + std::to_string(settings_.threads) + "; allowed: 0 (OpenMP's default) or more");
-  if (!(settings_.max_overlap_ratio > 0))
-    throw std::invalid_argument("max_overlap_ratio " + std::to_string(settings_.max_overlap_ratio) +
-                                "; allowed: above 0 (a fraction of the smaller diameter)");
-  validate(settings_.per_bead_skin);
+  validate(settings_);
   finder_->set_skin(walls_skin());
   if (pair_table_.materials() != materials_.size())
     throw std::invalid_argument("pair table size differs from the number of materials");
@@ -478,6 +465,16 @@ void World::cut_thread_runs(int threads) {
     return static_cast<double>(pairs_.first_start[i]) + 4.0 * walls_.bead_start[i] + static_cast<double>(i);
   };
   runs_.cut(n, kForceBlock, threads, work_before);
+}
+
+std::vector<std::size_t> World::thread_run_firsts() const {
+  const std::size_t n = beads_.size();
+  const int team = runs_.threads();
+  std::vector<std::size_t> firsts;
+  if (team == 0 || !runs_.valid_for(n, team)) return firsts;
+  for (int t = 0; t < team; ++t) firsts.push_back(runs_.beads(t, team, n).first);
+  firsts.push_back(n);
+  return firsts;
 }
 
 template <class Rolling, class Cohesion>

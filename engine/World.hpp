@@ -118,6 +118,9 @@ class World {
   const StageTimes& stage_times() const { return times_; }
   // Each thread's share of the force stage's counted work at the next cut (ThreadRuns).
   const std::vector<double>& thread_shares() const { return runs_.shares(); }
+  // The cut in force: each thread's first bead, then the bead count (so a team of t threads
+  // gives t + 1 entries; empty before the first cut or after the lists changed).
+  std::vector<std::size_t> thread_run_firsts() const;
   std::vector<std::pair<std::int64_t, std::int64_t>> touching_bead_pairs() const;  // by id
   const BeadPairList& bead_pairs() const { return pairs_; }
   const WallCandidateList& wall_candidates() const { return walls_; }

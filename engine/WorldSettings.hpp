@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
 namespace tumble {
 
 // Where beads must stay. A bead whose centre is further than one diameter outside this
@@ -37,5 +39,12 @@ struct WorldSettings {
                                 // force stage's need and kicks it right after its sum, in one
                                 // pass (the same bits as the stages one by one; World.hpp)
 };
+
+// Throws std::invalid_argument naming the setting that is out of range and what is allowed
+// (the World's constructor calls it: drivers that fill WorldSettings themselves meet the same
+// refusals as scene files, whose reader also names the file, line and key).
+void validate(const WorldSettings& s);
+// The message for a reorder interval out of range (also World::set_reorder_every_rebuilds).
+std::string reorder_interval_error(int every);
 
 }  // namespace tumble

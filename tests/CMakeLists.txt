@@ -26,3 +26,8 @@ set_tests_properties(BenchEngine.SeveralBedsInTurnWithTwoSkinsAndABadScene PROPE
 add_test(NAME BenchSync.PrintsItsTableAndRefusesABadTeam
          COMMAND bash ${PROJECT_SOURCE_DIR}/bench/tests/bench_sync_smoke.sh $<TARGET_FILE:bench_sync>)
 set_tests_properties(BenchSync.PrintsItsTableAndRefusesABadTeam PROPERTIES TIMEOUT 60)
+
+# bench_lines prints its table of line costs between two CPUs and refuses bad CPUs; never a speed.
+add_test(NAME BenchLines.PrintsItsTableAndRefusesBadCpus
+         COMMAND bash ${PROJECT_SOURCE_DIR}/bench/tests/bench_lines_smoke.sh $<TARGET_FILE:bench_lines>)
+set_tests_properties(BenchLines.PrintsItsTableAndRefusesBadCpus PROPERTIES TIMEOUT 60)

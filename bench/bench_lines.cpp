@@ -1,0 +1,216 @@
+// What a cache line costs when it moves between two CPUs: the price a team pays at the cut
+// between two threads' runs, where one thread reads the beads that the other has just drifted
+// and writes second sides that the other then sums (engine/ThreadRuns.hpp,
+// engine/SecondSideSink.hpp). Two threads, each held to one CPU, hand a buffer of lines back
+// and forth; every row is the median over the hand-offs of one pass's time over the buffer,
+// per line, in nanoseconds:
+//   - round trip: one line written by each thread in turn (a flag passed back and forth); half
+//     of it is one line's trip from one core's cache to the other's;
+//   - read, own lines: the reader reads lines it wrote itself (its cache; the baseline);
+//   - read, lines the other CPU wrote: the sweep's reads of the far side's centres and speeds;
+//   - write, own lines: the writer writes lines that only it holds;
+//   - write, lines the other CPU read: the drift's writes to beads that the far side's sweep read
+//     in the last step (each write must first take the line from the other cache).
+// The reads are independent loads, one per line, as the sweep issues them (so several lines
+// are in flight at once): a row is the cost per line of a pass, not one line's latency. Each
+// pass runs over the lines in order (the hardware's prefetchers follow it) and in a scattered
+// order (a fixed shuffle, like the sweep's gathers of partners).
+// A benchmark: it reports, never asserts.
+#include "bench/CpuAffinity.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+constexpr std::size_t kLine = 64;  // bytes
+constexpr std::size_t kDoublesPerLine = kLine / sizeof(double);
+
+struct LineOptions {
+  int lines = 256;        // lines in the buffer (about the cut of drum100's runs: a few hundred)
+  int handoffs = 20000;   // passes per measurement
+  std::vector<int> cpus;  // the two CPUs (default: the first two the process may use)
+};
+
+struct alignas(kLine) Flag {
+  std::atomic<std::uint64_t> turn{0};
+};
+
+using Clock = std::chrono::steady_clock;
+
+double ns_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// A buffer of whole lines (each line's first double is the one touched).
+class Lines {
+ public:
+  // scattered: the passes visit the lines in a fixed shuffled order (else in order).
+  Lines(int lines, bool scattered) : data_(static_cast<std::size_t>(lines) * kDoublesPerLine + kDoublesPerLine) {
+    // Aligned to a line inside the vector.
+    const auto address = reinterpret_cast<std::uintptr_t>(data_.data());
+    first_ = data_.data() + (kLine - address % kLine) % kLine / sizeof(double);
+    offset_.resize(static_cast<std::size_t>(lines));
+    for (std::size_t k = 0; k < offset_.size(); ++k) offset_[k] = k * kDoublesPerLine;
+    if (scattered) std::shuffle(offset_.begin(), offset_.end(), std::mt19937(12345));
+  }
+  // One store per line; returns once every store has reached the cache (a full fence: the
+  // stores leave the store buffer only when each line is this core's to write).
+  void write(double value) {
+    for (std::size_t k = 0; k < offset_.size(); ++k) first_[offset_[k]] = value + static_cast<double>(k);
+    std::atomic_thread_fence(std::memory_order_seq_cst);
+  }
+  // One load per line, independent of each other.
+  double read() const {
+    double sum = 0;
+    for (const std::size_t o : offset_) sum += first_[o];
+    return sum;
+  }
+  std::size_t size() const { return offset_.size(); }
+
+ private:
+  std::vector<double> data_;
+  double* first_ = nullptr;
+  std::vector<std::size_t> offset_;  // each pass's lines, in its order (doubles from first_)
+};
+
+struct PassCosts {  // ns per line, medians
+  double read_own = 0, read_far = 0, write_own = 0, write_shared = 0;
+};
+
+// Runs a(k) on the first CPU and b(k) on the second for k = 0 .. handoffs-1, strictly in turn
+// (a(0), b(0), a(1), b(1), ...), each thread held to its CPU.
+template <class A, class B>
+void in_turn(const LineOptions& o, A&& a, B&& b) {
+  constexpr std::uint64_t kAbort = ~std::uint64_t{0};
+  Flag flag;
+  std::exception_ptr failure;
+  auto body = [&](int cpu, int parity, auto& work) {
+    try {
+      tumble::CpuPin pin(cpu);
+      for (int k = 0; k < o.handoffs; ++k) {
+        const std::uint64_t mine = 2 * static_cast<std::uint64_t>(k) + static_cast<std::uint64_t>(parity);
+        std::uint64_t now;
+        while ((now = flag.turn.load(std::memory_order_acquire)) != mine && now != kAbort) {
+        }
+        if (now == kAbort) return;
+        work(k);
+        flag.turn.store(mine + 1, std::memory_order_release);
+      }
+    } catch (...) {
+      failure = std::current_exception();  // (only a CPU this process may not use throws, before any turn)
+      flag.turn.store(kAbort, std::memory_order_release);
+    }
+  };
+  std::thread second([&] { body(o.cpus[1], 1, b); });
+  body(o.cpus[0], 0, a);
+  second.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// The four passes' costs per line over a buffer of o.lines lines, visited in order or scattered.
+PassCosts pass_costs(const LineOptions& o, bool scattered) {
+  Lines buffer(o.lines, scattered);
+  volatile double sink = 0;
+  const double per_line = static_cast<double>(buffer.size());
+  // Reads: the second CPU writes the buffer, the first reads it (twice: the other's lines,
+  // then its own copies, now in its cache).
+  std::vector<double> read_far, read_own;
+  in_turn(
+      o,
+      [&](int k) {
+        if (k == 0) return;  // (the first CPU's turn before any write)
+        Clock::time_point t0 = Clock::now();
+        sink = sink + buffer.read();
+        read_far.push_back(ns_since(t0) / per_line);
+        t0 = Clock::now();
+        sink = sink + buffer.read();
+        read_own.push_back(ns_since(t0) / per_line);
+      },
+      [&](int k) { buffer.write(k); });
+  // Writes: the second CPU reads the buffer, the first writes it (twice: lines the other has
+  // read, then lines only it holds).
+  std::vector<double> write_shared, write_own;
+  in_turn(
+      o,
+      [&](int k) {
+        if (k == 0) return;
+        Clock::time_point t0 = Clock::now();
+        buffer.write(k);
+        write_shared.push_back(ns_since(t0) / per_line);
+        t0 = Clock::now();
+        buffer.write(k + 1);
+        write_own.push_back(ns_since(t0) / per_line);
+      },
+      [&](int) { sink = sink + buffer.read(); });
+
+  return {median(read_own), median(read_far), median(write_own), median(write_shared)};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Tumble: what a cache line costs when it moves between two CPUs"};
+  LineOptions o;
+  app.add_option("--lines", o.lines, "lines in the handed buffer (64 bytes each)")->check(CLI::Range(1, 1 << 20));
+  app.add_option("--handoffs", o.handoffs, "passes per measurement (the median is reported)")
+      ->check(CLI::Range(1, 10000000));
+  app.add_option("--cpus", o.cpus, "the two CPUs, e.g. 0,1 (default: the first two this process may use)")
+      ->delimiter(',')
+      ->expected(2);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (o.cpus.empty()) {
+      const std::vector<int> allowed = tumble::CpuPin::allowed();
+      if (allowed.size() < 2) {
+        std::fprintf(stderr, "bench_lines: --cpus: this process may use %zu CPU(s); two are needed\n", allowed.size());
+        return 2;
+      }
+      o.cpus = {allowed[0], allowed[1]};
+    }
+    if (o.cpus[0] == o.cpus[1]) {
+      std::fprintf(stderr, "bench_lines: --cpus: the two CPUs must differ (got %d twice)\n", o.cpus[0]);
+      return 2;
+    }
+    // Round trip: the flag alone.
+    std::vector<double> trip;
+    {
+      Clock::time_point t0;
+      in_turn(
+          o, [&](int k) {
+            if (k > 0) trip.push_back(ns_since(t0));
+            t0 = Clock::now();
+          },
+          [](int) {});
+    }
+    const PassCosts ordered = pass_costs(o, false), scattered = pass_costs(o, true);
+    std::printf("# Cache lines between CPU %d and CPU %d (%d lines of 64 bytes, median of %d hand-offs)\n", o.cpus[0],
+                o.cpus[1], o.lines, o.handoffs);
+    std::printf("| operation | ns, lines in order | ns, lines scattered |\n|---|---|---|\n");
+    std::printf("| round trip of one line (a flag there and back) | %.1f | - |\n", median(trip));
+    std::printf("| read, own lines, per line | %.2f | %.2f |\n", ordered.read_own, scattered.read_own);
+    std::printf("| read, lines the other CPU wrote, per line | %.2f | %.2f |\n", ordered.read_far, scattered.read_far);
+    std::printf("| write, own lines, per line | %.2f | %.2f |\n", ordered.write_own, scattered.write_own);
+    std::printf("| write, lines the other CPU read, per line | %.2f | %.2f |\n", ordered.write_shared,
+                scattered.write_shared);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_lines: --cpus: %s\n", e.what());
+    return 2;
+  }
+}
