@@ -16,6 +16,7 @@
 //   differ in speed, the speed-up against one unpinned 1-thread run depends on the core it got.
 #include "bench/CpuAffinity.hpp"
 #include "bench/CutTraffic.hpp"
+#include "bench/LineRoundTrip.hpp"
 #include "engine/OpenMpRuntime.hpp"
 #include "scenes/SceneReader.hpp"
 #include "scenes/Simulation.hpp"
@@ -29,6 +30,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -235,8 +237,19 @@ int set_up(const BenchOptions& o, const std::string& file, Bed& bed) {
 // With teams of one held to CPUs: every larger team's speed-up, round by round, against each
 // CPU's 1-thread rate and against their mean (what the speed-up is on cores of equal speed,
 // when the team uses the CPUs measured alone).
+// The rounds' CPU round trips of key (bench/LineRoundTrip.hpp), ns, space-separated; "-" if
+// none were measured (a team of one, or one CPU).
+std::string trips_of(const std::map<RateKey, std::vector<double>>& trip_ns, const RateKey& key) {
+  std::string trips;
+  const auto found = trip_ns.find(key);
+  if (found != trip_ns.end())
+    for (const double ns : found->second) trips += (trips.empty() ? "" : " ") + std::to_string(std::lround(ns));
+  return trips.empty() ? "-" : trips;
+}
+
 void print_speedups(const std::vector<Bed>& beds, const std::vector<TeamChoice>& teams,
-                    const std::vector<SkinChoice>& skins, const std::map<RateKey, std::vector<double>>& rate) {
+                    const std::vector<SkinChoice>& skins, const std::map<RateKey, std::vector<double>>& rate,
+                    const std::map<RateKey, std::vector<double>>& trip_ns) {
   std::vector<int> pinned;  // team indices
   for (std::size_t team = 0; team < teams.size(); ++team)
     if (teams[team].cpu >= 0) pinned.push_back(static_cast<int>(team));
@@ -245,9 +258,10 @@ void print_speedups(const std::vector<Bed>& beds, const std::vector<TeamChoice>&
   if (pinned.empty() || !teams_of_more) return;
   std::printf("\n| scene | beads | threads | skin mm |");
   for (const int p : pinned) std::printf(" speed-up against %s (median) |", teams[p].label().c_str());
-  std::printf(" against their mean (median) | the rounds' speed-ups against the mean |\n|---|---|---|---|");
+  std::printf(" against their mean (median) | the rounds' speed-ups against the mean | the rounds' CPU round trips, ns "
+              "(bench/LineRoundTrip.hpp) |\n|---|---|---|---|");
   for (std::size_t k = 0; k <= pinned.size(); ++k) std::printf("---|");
-  std::printf("---|\n");
+  std::printf("---|---|\n");
   for (std::size_t b = 0; b < beds.size(); ++b)
     for (std::size_t c = 0; c < skins.size(); ++c)
       for (std::size_t team = 0; team < teams.size(); ++team) {
@@ -272,7 +286,8 @@ void print_speedups(const std::vector<Bed>& beds, const std::vector<TeamChoice>&
           std::snprintf(buf, sizeof buf, "%s%.3f", list.empty() ? "" : " ", against_mean[r]);
           list += buf;
         }
-        std::printf(" %.3f | %s |\n", median(against_mean), list.c_str());
+        std::printf(" %.3f | %s | %s |\n", median(against_mean), list.c_str(),
+                    trips_of(trip_ns, RateKey{b, static_cast<int>(team), c}).c_str());
       }
 }
 
@@ -354,6 +369,9 @@ int run(BenchOptions o) {
   std::map<Key, std::int64_t> builds;
   std::map<Key, StageTimes> stage_sum;
   std::map<Key, double> wall;  // s, the timed steps' wall time
+  // The two CPUs' distance right before each team's measurement (a team of 2 or more on a
+  // process with 2 CPUs or more): the round trip of one cache line between the first two.
+  std::map<Key, std::vector<double>> trip_ns;
   for (int r = 0; r < repeats; ++r)
     for (std::size_t team = 0; team < teams.size(); ++team)
       for (std::size_t c = 0; c < skins.size(); ++c)
@@ -372,6 +390,12 @@ int run(BenchOptions o) {
           if (skins[c].reorder >= 0) w.set_reorder_every_rebuilds(skins[c].reorder);
           omp_set_num_threads(t);
           std::unique_ptr<CpuPin> pin;
+          if (t >= 2 && allowed.size() >= 2) {
+            // (after the runtime's idle threads have gone to sleep, as below: a spinning one
+            // would share a CPU with the measurement)
+            std::this_thread::sleep_for(std::chrono::milliseconds(300));
+            trip_ns[key].push_back(line_round_trip_ns(allowed[0], allowed[1], 2000));
+          }
           if (teams[team].cpu >= 0) {
             // The runtime's idle threads spin a while after a team's last region (libomp: 200 ms);
             // let them go to sleep before the one thread is timed.
@@ -432,8 +456,9 @@ int run(BenchOptions o) {
   bool any_team = false;
   for (const TeamChoice& tc : teams) any_team = any_team || tc.threads > 1;
   if (any_team) {
-    std::printf("\n| scene | beads | threads | skin mm | waiting on each other, us per thread-step | share of the team's time |\n");
-    std::printf("|---|---|---|---|---|---|\n");
+    std::printf("\n| scene | beads | threads | skin mm | waiting on each other, us per thread-step | share of the team's time | "
+                "the rounds' CPU round trips, ns |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
     for (std::size_t b = 0; b < beds.size(); ++b)
       for (std::size_t c = 0; c < skins.size(); ++c)
         for (std::size_t team = 0; team < teams.size(); ++team) {
@@ -441,10 +466,11 @@ int run(BenchOptions o) {
           const Key key{b, static_cast<int>(team), c};
           const double thread_steps = static_cast<double>(repeats) * steps * teams[team].threads;
           const double thread_seconds = wall[key] * teams[team].threads;
-          std::printf("| %s | %zu | %s | %s | %.2f | %.1f %% |\n", beds[b].scene.name.c_str(),
+          std::printf("| %s | %zu | %s | %s | %.2f | %.1f %% | %s |\n", beds[b].scene.name.c_str(),
                       beds[b].sim->world().beads().size(), teams[team].label().c_str(), skins[c].label.c_str(),
                       thread_steps > 0 ? 1e6 * stage_sum[key].team_wait / thread_steps : 0.0,
-                      thread_seconds > 0 ? 100 * stage_sum[key].team_wait / thread_seconds : 0.0);
+                      thread_seconds > 0 ? 100 * stage_sum[key].team_wait / thread_seconds : 0.0,
+                      trips_of(trip_ns, key).c_str());
         }
   }
   if (beds.size() > 1) {
@@ -470,7 +496,7 @@ int run(BenchOptions o) {
                       median(ratios), list.c_str());
         }
   }
-  print_speedups(beds, teams, skins, rate);
+  print_speedups(beds, teams, skins, rate, trip_ns);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   for (const Bed& bed : beds) {

@@ -17,6 +17,7 @@
 // order (a fixed shuffle, like the sweep's gathers of partners).
 // A benchmark: it reports, never asserts.
 #include "bench/CpuAffinity.hpp"
+#include "bench/LineRoundTrip.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -25,10 +26,8 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
 #include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -42,20 +41,14 @@ struct LineOptions {
   std::vector<int> cpus;  // the two CPUs (default: the first two the process may use)
 };
 
-struct alignas(kLine) Flag {
-  std::atomic<std::uint64_t> turn{0};
-};
-
+using tumble::in_turn;
 using Clock = std::chrono::steady_clock;
 
 double ns_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+double median(std::vector<double> v) { return tumble::median_of(std::move(v)); }
 
 // A buffer of whole lines (each line's first double is the one touched).
 class Lines {
@@ -93,36 +86,6 @@ struct PassCosts {  // ns per line, medians
   double read_own = 0, read_far = 0, write_own = 0, write_shared = 0;
 };
 
-// Runs a(k) on the first CPU and b(k) on the second for k = 0 .. handoffs-1, strictly in turn
-// (a(0), b(0), a(1), b(1), ...), each thread held to its CPU.
-template <class A, class B>
-void in_turn(const LineOptions& o, A&& a, B&& b) {
-  constexpr std::uint64_t kAbort = ~std::uint64_t{0};
-  Flag flag;
-  std::exception_ptr failure;
-  auto body = [&](int cpu, int parity, auto& work) {
-    try {
-      tumble::CpuPin pin(cpu);
-      for (int k = 0; k < o.handoffs; ++k) {
-        const std::uint64_t mine = 2 * static_cast<std::uint64_t>(k) + static_cast<std::uint64_t>(parity);
-        std::uint64_t now;
-        while ((now = flag.turn.load(std::memory_order_acquire)) != mine && now != kAbort) {
-        }
-        if (now == kAbort) return;
-        work(k);
-        flag.turn.store(mine + 1, std::memory_order_release);
-      }
-    } catch (...) {
-      failure = std::current_exception();  // (only a CPU this process may not use throws, before any turn)
-      flag.turn.store(kAbort, std::memory_order_release);
-    }
-  };
-  std::thread second([&] { body(o.cpus[1], 1, b); });
-  body(o.cpus[0], 0, a);
-  second.join();
-  if (failure) std::rethrow_exception(failure);
-}
-
 // The four passes' costs per line over a buffer of o.lines lines, visited in order or scattered.
 PassCosts pass_costs(const LineOptions& o, bool scattered) {
   Lines buffer(o.lines, scattered);
@@ -132,7 +95,7 @@ PassCosts pass_costs(const LineOptions& o, bool scattered) {
   // then its own copies, now in its cache).
   std::vector<double> read_far, read_own;
   in_turn(
-      o,
+      o.cpus, o.handoffs,
       [&](int k) {
         if (k == 0) return;  // (the first CPU's turn before any write)
         Clock::time_point t0 = Clock::now();
@@ -147,7 +110,7 @@ PassCosts pass_costs(const LineOptions& o, bool scattered) {
   // read, then lines only it holds).
   std::vector<double> write_shared, write_own;
   in_turn(
-      o,
+      o.cpus, o.handoffs,
       [&](int k) {
         if (k == 0) return;
         Clock::time_point t0 = Clock::now();
@@ -187,22 +150,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_lines: --cpus: the two CPUs must differ (got %d twice)\n", o.cpus[0]);
       return 2;
     }
-    // Round trip: the flag alone.
-    std::vector<double> trip;
-    {
-      Clock::time_point t0;
-      in_turn(
-          o, [&](int k) {
-            if (k > 0) trip.push_back(ns_since(t0));
-            t0 = Clock::now();
-          },
-          [](int) {});
-    }
+    const double trip = tumble::line_round_trip_ns(o.cpus[0], o.cpus[1], o.handoffs);
     const PassCosts ordered = pass_costs(o, false), scattered = pass_costs(o, true);
     std::printf("# Cache lines between CPU %d and CPU %d (%d lines of 64 bytes, median of %d hand-offs)\n", o.cpus[0],
                 o.cpus[1], o.lines, o.handoffs);
     std::printf("| operation | ns, lines in order | ns, lines scattered |\n|---|---|---|\n");
-    std::printf("| round trip of one line (a flag there and back) | %.1f | - |\n", median(trip));
+    std::printf("| round trip of one line (a flag there and back) | %.1f | - |\n", trip);
     std::printf("| read, own lines, per line | %.2f | %.2f |\n", ordered.read_own, scattered.read_own);
     std::printf("| read, lines the other CPU wrote, per line | %.2f | %.2f |\n", ordered.read_far, scattered.read_far);
     std::printf("| write, own lines, per line | %.2f | %.2f |\n", ordered.write_own, scattered.write_own);

@@ -69,13 +69,23 @@ out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 -
 echo "$out"
 grep -Eq "^\| bench-drum100 \| 2734 \| 1 on cpu ${cpu:-0} \| [0-9.]+ \|" <<<"$out" || fail "no row for the thread held to CPU ${cpu:-0}"
 grep -q "speed-up against 1 on cpu ${cpu:-0} (median)" <<<"$out" || fail "no speed-up table against the held thread"
-grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \|$' <<<"$out" ||
-  fail "no speed-up row for 2 threads"
+grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \| ([0-9]+|-) \|$' <<<"$out" ||
+  fail "no speed-up row for 2 threads (with the round trip before it, or - on one CPU)"
+# The rounds split by the CPUs' distance (bench/speedup_by_distance.awk), where two CPUs were
+# there to measure it.
+if grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| .* \| [0-9]+ \|$' <<<"$out"; then
+  split=$(awk -f "$src/bench/speedup_by_distance.awk" <<<"$out") || fail "speedup_by_distance.awk: exit $?: $split"
+  echo "$split"
+  grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9]+ \| .* \| [0-9]+ \| .* \| 0 \|$|^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9]+ \| .* \| [0-9]+ \| .* \| [0-9]+ \|$' \
+    <<<"$split" || fail "speedup_by_distance.awk: no row for the 2-thread team: $split"
+fi
+awk -f "$src/bench/speedup_by_distance.awk" <<<"no table" >/dev/null 2>&1 && fail "speedup_by_distance.awk: no table should fail"
 # The team's waits: a row for the 2-thread team only, and the rates table still the only one of 13
 # columns (what bench/peers/run_peers.sh, bench/paper_revolution.sh and bench/engine_table.sh read).
 grep -q "waiting on each other, us per thread-step" <<<"$out" || fail "no table of the team's waits"
-grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" || fail "no waits row for 2 threads"
-grep -Eq '^\| bench-drum100 \| 2734 \| 1 on cpu [0-9]+ \| 0\.3 \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" &&
+grep -Eq '^\| bench-drum100 \| 2734 \| 2 \| 0\.3 \| [0-9.]+ \| [0-9.]+ % \| ([0-9]+|-) \|$' <<<"$out" ||
+  fail "no waits row for 2 threads (with the round trip before it, or - on one CPU)"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 on cpu [0-9]+ \| 0\.3 \| [0-9.]+ \| [0-9.]+ % \|' <<<"$out" &&
   fail "a waits row for a team of one"
 rates=$(awk -f "$src/bench/rates_rows.awk" <<<"$out" | wc -l)
 [ "$rates" -eq 2 ] || fail "expected the 2 rows of the rates table to be the only ones of 13 columns, got $rates"
