@@ -14,6 +14,11 @@
 //   held there (bench/CpuAffinity.hpp), and a third table gives every team's speed-up against
 //   each CPU's 1-thread rate and against their mean, round by round: on a machine whose cores
 //   differ in speed, the speed-up against one unpinned 1-thread run depends on the core it got.
+// - Before each measurement of a team of two or more, the round trip of one cache line between
+//   the first two CPUs (bench/LineRoundTrip.hpp), printed per round beside the waits and the
+//   speed-ups: a VM's host may move its virtual CPUs near each other or apart between rounds,
+//   and a small bed's speed-up follows (bench/speedup_by_distance.awk splits the rounds by it).
+//   At the end, what the last team's cut moved per step (bench/CutTraffic.hpp).
 #include "bench/CpuAffinity.hpp"
 #include "bench/CutTraffic.hpp"
 #include "bench/LineRoundTrip.hpp"
@@ -234,9 +239,6 @@ int set_up(const BenchOptions& o, const std::string& file, Bed& bed) {
   return 0;
 }
 
-// With teams of one held to CPUs: every larger team's speed-up, round by round, against each
-// CPU's 1-thread rate and against their mean (what the speed-up is on cores of equal speed,
-// when the team uses the CPUs measured alone).
 // The rounds' CPU round trips of key (bench/LineRoundTrip.hpp), ns, space-separated; "-" if
 // none were measured (a team of one, or one CPU).
 std::string trips_of(const std::map<RateKey, std::vector<double>>& trip_ns, const RateKey& key) {
@@ -247,6 +249,9 @@ std::string trips_of(const std::map<RateKey, std::vector<double>>& trip_ns, cons
   return trips.empty() ? "-" : trips;
 }
 
+// With teams of one held to CPUs: every larger team's speed-up, round by round, against each
+// CPU's 1-thread rate and against their mean (what the speed-up is on cores of equal speed,
+// when the team uses the CPUs measured alone).
 void print_speedups(const std::vector<Bed>& beds, const std::vector<TeamChoice>& teams,
                     const std::vector<SkinChoice>& skins, const std::map<RateKey, std::vector<double>>& rate,
                     const std::map<RateKey, std::vector<double>>& trip_ns) {
