@@ -51,19 +51,26 @@ TEST(CutTraffic, ATeamOfTwoReadsAboveItsCutWhatItSumsFromSlots) {
   World w = drum_bed_world(5);
   for (int s = 0; s < 300; ++s) ASSERT_FALSE(w.step()) << s;
   const std::size_t n = w.beads().size();
+  // The engine's cut: two runs covering every bead. Where it falls follows the threads' learned
+  // speeds (ThreadRuns::learn), so on a loaded machine one run may be empty: the counts are
+  // checked at a cut of the test's own as well.
   const std::vector<std::size_t> firsts = w.thread_run_firsts();
   ASSERT_EQ(firsts.size(), 3u);
   EXPECT_EQ(firsts[0], 0u);
-  EXPECT_GT(firsts[1], 0u);
-  EXPECT_LT(firsts[1], n);
+  EXPECT_LE(firsts[1], n);
   EXPECT_EQ(firsts[2], n);
-  const CutTraffic c = cut_traffic(w.bead_pairs(), firsts);
-  EXPECT_EQ(c.team, 2);
-  EXPECT_GT(c.cross_candidates, 0);
-  EXPECT_GE(c.cross_candidates, c.cross_touching);
-  // On two threads, a bead is summed from slots exactly when a pair from the run below reads it.
-  EXPECT_EQ(c.beads_in_slots, c.far_beads);
-  EXPECT_GT(c.far_lines, 0);
+  for (const std::vector<std::size_t>& runs : {firsts, std::vector<std::size_t>{0, n / 2, n}}) {
+    const CutTraffic c = cut_traffic(w.bead_pairs(), runs);
+    EXPECT_EQ(c.team, 2);
+    EXPECT_GE(c.cross_candidates, c.cross_touching);
+    // A bead is summed from slots exactly when a pair from a run below reads it.
+    EXPECT_EQ(c.beads_in_slots, c.far_beads) << "cut at " << runs[1];
+  }
+  const CutTraffic middle = cut_traffic(w.bead_pairs(), {0, n / 2, n});
+  EXPECT_GT(middle.cross_candidates, 0);
+  EXPECT_GT(middle.cross_touching, 0);
+  EXPECT_GT(middle.far_lines, 0);
+  EXPECT_GT(middle.slot_lines, 0);
   omp_set_num_threads(1);
   World alone = drum_bed_world(5);
   for (int s = 0; s < 50; ++s) ASSERT_FALSE(alone.step()) << s;
