@@ -53,6 +53,13 @@ class ThreadRuns {
       if (block < blocks && work_before(block + 1) - target < target - work_before(block)) ++block;
       first_block_[t] = block;
     }
+    // Every thread keeps a block when there are enough: a run without work learns nothing
+    // (learn() needs every thread's work per second), so a share driven to its floor by a
+    // stalled interval on a bed of few blocks (a tenth of an even share of 10 blocks rounds to
+    // none) would never grow back, and one thread would do all the work from then on.
+    if (blocks >= team)
+      for (std::size_t t = 1; t < team; ++t)
+        first_block_[t] = std::min(std::max(first_block_[t], first_block_[t - 1] + 1), blocks - (team - t));
     work_.resize(team);
     for (std::size_t t = 0; t < team; ++t) work_[t] = work_before(first_block_[t + 1]) - work_before(first_block_[t]);
     beads_ = beads;

@@ -106,6 +106,36 @@ TEST(ThreadRuns, AStalledOrEmptyIntervalDoesNotStarveAThread) {
   EXPECT_GT(runs.blocks(1).second, runs.blocks(1).first);
 }
 
+TEST(ThreadRuns, ASmallBedKeepsABlockForEveryThreadAndItsShareRecovers) {
+  // 10 blocks (a 600-bead bed): thread 0 stalled for a while, its share driven to the floor,
+  // which alone would round to no block at all; then both threads equally fast again.
+  RunningWork work{std::vector<double>(10, 1.0)};
+  ThreadRuns runs;
+  runs.cut(10 * 64, 64, 2, work);
+  for (int round = 0; round < 30; ++round) {
+    runs.learn({work_of(runs, 0, work) * 1e3, work_of(runs, 1, work)});
+    runs.cut(10 * 64, 64, 2, work);
+    ASSERT_GT(runs.blocks(0).second, runs.blocks(0).first) << "round " << round;
+    ASSERT_GT(runs.blocks(1).second, runs.blocks(1).first) << "round " << round;
+  }
+  EXPECT_LT(runs.share(0), 0.06);
+  for (int round = 0; round < 30; ++round) {
+    runs.learn({work_of(runs, 0, work), work_of(runs, 1, work)});
+    runs.cut(10 * 64, 64, 2, work);
+  }
+  EXPECT_GT(runs.share(0), 0.4);  // it learned again
+  EXPECT_GE(runs.blocks(0).second - runs.blocks(0).first, 4u);
+  // Three threads on three blocks: one each, whatever the shares.
+  RunningWork three{std::vector<double>(3, 1.0)};
+  ThreadRuns tiny;
+  tiny.cut(3 * 64, 64, 3, three);
+  for (int round = 0; round < 10; ++round) {
+    tiny.learn({work_of(tiny, 0, three) * 1e3, work_of(tiny, 1, three), work_of(tiny, 2, three) * 1e3});
+    tiny.cut(3 * 64, 64, 3, three);
+  }
+  for (int t = 0; t < 3; ++t) EXPECT_EQ(tiny.blocks(t).second - tiny.blocks(t).first, 1u) << "thread " << t;
+}
+
 TEST(ThreadRuns, TheCutIsTheBlockBoundaryNearestTheShare) {
   // 43 blocks of equal work (drum100's 2,734 beads): half the work is 21.5 blocks. Rounding
   // down gave thread 0 the 21 blocks whatever its share; a share of 0.51 (21.93 blocks) must
