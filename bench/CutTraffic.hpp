@@ -53,13 +53,12 @@ inline CutTraffic cut_traffic(const BeadPairList& pairs, const std::vector<std::
       ++c.cross_candidates;
       far.insert(bj);
       centre_lines.insert(bj * kCentre / kLine);
-      if (touching) {
+      if (touching) {  // (a cross pair's second bead sums from slots: its first partner is below its run)
         ++c.cross_touching;
         speed_lines.insert(bj * kVector / kLine);
+        slot_lines.insert(static_cast<std::size_t>(pairs.second_slot[k]) * kSlot / kLine);
       }
     }
-    const bool in_slots = pairs.first_partner[bj] < static_cast<int>(runs[oj]);
-    if (in_slots && touching && oi != oj) slot_lines.insert(static_cast<std::size_t>(pairs.second_slot[k]) * kSlot / kLine);
   }
   for (std::size_t j = 0; j < pairs.first_partner.size(); ++j)
     c.beads_in_slots += pairs.first_partner[j] < static_cast<int>(runs[owner(j)]);

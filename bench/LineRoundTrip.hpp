@@ -8,8 +8,8 @@
 // from 1.93-1.98 to 1.68-1.73 with it, the 1-thread rates unchanged (docs/performance.md, "The
 // two CPUs' distance"). A speed-up without the distance it ran at cannot be compared.
 #include "bench/CpuAffinity.hpp"
+#include "bench/Median.hpp"
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -19,11 +19,6 @@
 #include <vector>
 
 namespace tumble {
-
-inline double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 // Runs a(k) on cpus[0] and b(k) on cpus[1] for k = 0 .. handoffs-1, strictly in turn
 // (a(0), b(0), a(1), b(1), ...), each thread held to its CPU (the calling thread is a's, and

@@ -22,6 +22,7 @@
 #include "bench/CpuAffinity.hpp"
 #include "bench/CutTraffic.hpp"
 #include "bench/LineRoundTrip.hpp"
+#include "bench/Median.hpp"
 #include "engine/OpenMpRuntime.hpp"
 #include "scenes/SceneReader.hpp"
 #include "scenes/Simulation.hpp"
@@ -67,10 +68,6 @@ double cpu_now() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 // One scene, settled and warmed up, with what its setup cost in memory.
 struct Bed {
@@ -282,7 +279,7 @@ void print_speedups(const std::vector<Bed>& beds, const std::vector<TeamChoice>&
             ratio.push_back(mine[r] / alone[r]);
             against_mean[r] += alone[r] / static_cast<double>(pinned.size());
           }
-          std::printf(" %.3f |", median(ratio));
+          std::printf(" %.3f |", median_of(ratio));
         }
         std::string list;
         for (std::size_t r = 0; r < mine.size(); ++r) {
@@ -291,7 +288,7 @@ void print_speedups(const std::vector<Bed>& beds, const std::vector<TeamChoice>&
           std::snprintf(buf, sizeof buf, "%s%.3f", list.empty() ? "" : " ", against_mean[r]);
           list += buf;
         }
-        std::printf(" %.3f | %s | %s |\n", median(against_mean), list.c_str(),
+        std::printf(" %.3f | %s | %s |\n", median_of(against_mean), list.c_str(),
                     trips_of(trip_ns, RateKey{b, static_cast<int>(team), c}).c_str());
       }
 }
@@ -451,8 +448,8 @@ int run(BenchOptions o) {
         const double per_build = builds[key] > 0 ? static_cast<double>(repeats) * steps / builds[key] : 0.0;
         std::printf("| %s | %zu | %s | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %s | %.1f |\n",
                     beds[b].scene.name.c_str(), beds[b].sim->world().beads().size(), teams[team].label().c_str(),
-                    median(rate[key]) / 1e6,
-                    runs.c_str(), median(cpu_rate[key]) / 1e6, 100 * d.detect / tot, 100 * d.forces / tot,
+                    median_of(rate[key]) / 1e6,
+                    runs.c_str(), median_of(cpu_rate[key]) / 1e6, 100 * d.detect / tot, 100 * d.forces / tot,
                     100 * d.accumulate / tot, 100 * d.integrate / tot, 100 * d.observe / tot, skins[c].label.c_str(),
                     per_build);
       }
@@ -497,8 +494,8 @@ int run(BenchOptions o) {
           }
           std::printf("| %s | %zu | %s | %s | %.4f | %.3f | %s |\n", beds[b].scene.name.c_str(),
                       beds[b].sim->world().beads().size(), teams[team].label().c_str(), skins[c].label.c_str(),
-                      1e6 / median(mine),
-                      median(ratios), list.c_str());
+                      1e6 / median_of(mine),
+                      median_of(ratios), list.c_str());
         }
   }
   print_speedups(beds, teams, skins, rate, trip_ns);

@@ -18,6 +18,7 @@
 // A benchmark: it reports, never asserts.
 #include "bench/CpuAffinity.hpp"
 #include "bench/LineRoundTrip.hpp"
+#include "bench/Median.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -42,13 +43,12 @@ struct LineOptions {
 };
 
 using tumble::in_turn;
+using tumble::median_of;
 using Clock = std::chrono::steady_clock;
 
 double ns_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
 }
-
-double median(std::vector<double> v) { return tumble::median_of(std::move(v)); }
 
 // A buffer of whole lines (each line's first double is the one touched).
 class Lines {
@@ -122,7 +122,7 @@ PassCosts pass_costs(const LineOptions& o, bool scattered) {
       },
       [&](int) { sink = sink + buffer.read(); });
 
-  return {median(read_own), median(read_far), median(write_own), median(write_shared)};
+  return {median_of(read_own), median_of(read_far), median_of(write_own), median_of(write_shared)};
 }
 
 }  // namespace
