@@ -15,14 +15,18 @@ namespace tumble {
 
 CellLayout::CellLayout(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius, double skin) {
   if (x.empty()) return;
-  Eigen::Vector3d hi = x[0];
-  lo = x[0];
-  double r_max = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    lo = lo.cwiseMin(x[i]);
-    hi = hi.cwiseMax(x[i]);
+  // The beads' box on the team, each thread over its static run (the lines its stages wrote):
+  // a minimum and a maximum are exact in any order.
+  double lx = x[0].x(), ly = x[0].y(), lz = x[0].z(), hx = lx, hy = ly, hz = lz, r_max = 0;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz, r_max)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    lx = std::min(lx, x[i].x()), ly = std::min(ly, x[i].y()), lz = std::min(lz, x[i].z());
+    hx = std::max(hx, x[i].x()), hy = std::max(hy, x[i].y()), hz = std::max(hz, x[i].z());
     r_max = std::max(r_max, radius[i]);
   }
+  lo = Eigen::Vector3d(lx, ly, lz);
+  hi = Eigen::Vector3d(hx, hy, hz);
   // The finer x cells cut the row scanned from 3 cutoffs to 2 + 1/kSplit at no cost in runs.
   cutoff = 2 * r_max + skin;
   cell[0] = cutoff / kSplit, cell[1] = cutoff, cell[2] = cutoff;
@@ -31,6 +35,15 @@ CellLayout::CellLayout(const std::vector<Eigen::Vector3d>& x, const std::vector<
   // Longest first, ties by axis (a total order; std::stable_sort would allocate at every build).
   std::sort(order_axis, order_axis + 3, [&](int a, int b) { return size[a] != size[b] ? size[a] > size[b] : a < b; });
   for (int k = 0; k < 3; ++k) order_size[k] = size[order_axis[k]];
+}
+
+ScanLayout::ScanLayout(const CellLayout& order) : lo(order.lo) {
+  // The roles: the row along the shortest extent, the slowest along the longest.
+  for (int r = 0; r < 3; ++r) axis[r] = order.order_axis[2 - r];
+  const double cutoff = order.cutoff;
+  cell[0] = cutoff / kSplit, cell[1] = cutoff, cell[2] = cutoff;
+  for (int r = 0; r < 3; ++r)
+    dim[r] = std::max(1, static_cast<int>(std::floor((order.hi[axis[r]] - lo[axis[r]]) / cell[r])) + 1);
 }
 
 std::vector<int> CellGridPairFinder::cell_order(const std::vector<Eigen::Vector3d>& x,
@@ -52,8 +65,8 @@ void CellGridPairFinder::find(const std::vector<Eigen::Vector3d>& x, const std::
   pairs.clear();
   const int n = static_cast<int>(x.size());
   if (n == 0) return;
-  const CellLayout grid(x, radius, skin);
-  constexpr int kSplit = CellLayout::kSplit;
+  const ScanLayout grid(CellLayout(x, radius, skin));
+  constexpr int kSplit = ScanLayout::kSplit;
   const int* dim = grid.dim;
   const long long cells = grid.cells();
   const auto coord = [&](const Eigen::Vector3d& p, int k) { return grid.coord(p, k); };

@@ -18,7 +18,7 @@ namespace tumble {
 // cells is one contiguous run of cell order whatever its cells' width.
 struct CellLayout {
   static constexpr int kSplit = 4;
-  Eigen::Vector3d lo = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();  // the beads' box, m
   double cell[3] = {1, 1, 1};  // m
   int dim[3] = {1, 1, 1};
   double cutoff = 0;           // m
@@ -45,6 +45,27 @@ struct CellLayout {
                order_size[2] +
            order_coord(p, order_axis[2]);
   }
+};
+
+// The pair scan's grid (CellGridPairFinder::find): cells of the cutoff in two directions and
+// kSplit times finer along the row, numbered row fastest. Its directions take their roles from
+// the bed: the row along its shortest extent, the slowest along its longest, so that cell order
+// follows the beads' memory order (CellLayout::order_cell) and a thread's static run of the
+// scan holds the beads of its own run of memory. (With the row along x whatever the bed,
+// drum100's cell order ran slowest along the drum's axis, the beads' fastest: each thread of a
+// team scanned beads from all of memory, and the build's 2-thread speed-up was 1.18, 22 December.)
+struct ScanLayout {
+  static constexpr int kSplit = CellLayout::kSplit;
+  int axis[3] = {0, 1, 2};  // the direction of each role: the row, the middle, the slowest
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero();
+  double cell[3] = {1, 1, 1};  // m, by role
+  int dim[3] = {1, 1, 1};      // by role
+  explicit ScanLayout(const CellLayout& order);
+  long long cells() const { return static_cast<long long>(dim[0]) * dim[1] * dim[2]; }
+  int coord(const Eigen::Vector3d& p, int role) const {
+    return std::min(dim[role] - 1, static_cast<int>((p[axis[role]] - lo[axis[role]]) / cell[role]));
+  }
+  int id(const Eigen::Vector3d& p) const { return (coord(p, 2) * dim[1] + coord(p, 1)) * dim[0] + coord(p, 0); }
 };
 
 class CellGridPairFinder {

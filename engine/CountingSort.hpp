@@ -4,8 +4,11 @@
 // in increasing index) whatever the thread count.
 //
 // Each thread counts the keys of its static run of items; a bin's slots then go to the
-// threads' runs in thread order. Call from outside a parallel region.
+// threads' runs in thread order. Call from outside a parallel region. Few items are sorted by
+// one thread (engine/TeamItems.hpp).
 #include <omp.h>
+
+#include "engine/TeamItems.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -21,7 +24,7 @@ void counting_sort(std::size_t items, std::size_t bins, KeyOf&& key, std::vector
   start.resize(bins + 1);
   slot.resize(items);
   const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(items);
-#pragma omp parallel
+#pragma omp parallel if (team_pays_off(items))
   {
     const int threads = omp_get_num_threads();
 #pragma omp single

@@ -4,12 +4,13 @@
 // team at a barrier.
 //
 // Used between the pipelined sweep's head drift and the runs below that read it, and between
-// the force stage and the accumulation (World::run_stages_of_step): the beads of
-// thread t's run whose second sides are in their slots (those near the cut below the run,
+// the force stage and the sums of slots (World::run_stages_of_step): the beads of thread t's
+// run whose second sides are in their slots (those near the cut below the run,
 // engine/SecondSideSink.hpp) need the slots that the threads below t wrote in their force
-// stage; t's other beads are complete when its own force stage is. So t kicks those first and
-// then waits for the threads below it only, where a barrier made every thread wait for the
-// slowest (drum100, 2 threads, 18 December: the upper thread waited 8.4 us a step there).
+// stage; t's other beads are complete when its own force stage is. Thread t - 1 finishes them
+// once the threads below it are done and t has raised its flag for its head summed, where a
+// barrier made every thread wait for the slowest (drum100, 2 threads, 18 December: the upper
+// thread waited 8.4 us a step there).
 //
 // A flag holds the token of the step it was raised in; tokens only grow, so a flag of an
 // earlier step never reads as raised. Release on raise, acquire on wait: what the thread
@@ -41,6 +42,8 @@ class RunFlags {
   void wait_below(int t, std::uint64_t token) const {
     for (int u = 0; u < t; ++u) wait(u, token);
   }
+  // Returns once thread u has raised its flag with token (the same way).
+  void wait_on(int u, std::uint64_t token) const { wait(u, token); }
   // Returns once threads (t, team) have raised their flags with token (the same way).
   void wait_above(int t, int team, std::uint64_t token) const {
     for (int u = t + 1; u < team; ++u) wait(u, token);

@@ -13,7 +13,9 @@
 // virtual CPU (the development VM's two have run 1.4x apart), or a run whose beads are costlier
 // per unit of counted work. Each thread's share of the work therefore follows its measured
 // speed: learn() takes every thread's seconds in its run since the last cut (every per-bead
-// stage: the drift, the force stage, the accumulation, the closing kick), and the next cut
+// stage: the drift, the force stage, the accumulation, the closing kick; in a step's region a
+// thread also finishes the beads in slots of the run above's head, and those count as its
+// own, World::run_stages_of_step), and the next cut
 // gives each thread work in proportion to work per second, half way from the old shares (so
 // that one noisy interval cannot swing the cut). Timed from the force stage alone, the cut
 // left the cheap stages out of balance: on drum100 (2 threads, 18 December) the upper run held

@@ -186,7 +186,8 @@ void World::run_stages_of_step() {
   VelocityChecks checks;
   forces_done_.reserve(threads);
   heads_drifted_.reserve(threads);
-  const std::uint64_t token = ++stage_token_;  // this step's, for forces_done_ and heads_drifted_
+  heads_summed_.reserve(threads);
+  const std::uint64_t token = ++stage_token_;  // this step's, for forces_done_, heads_drifted_ and heads_summed_
   const double t_decided = omp_get_wtime();
   double t_moved = t_decided, t_forces = t_decided, t_kicked = t_decided, t_accumulated = t_decided;  // thread 0's clock, s (the move check in t_moved)
   int team_size = 1;  // (the team the region got)
@@ -197,7 +198,7 @@ void World::run_stages_of_step() {
     if (pipelined) {
       SweepPipeline pipe;
       pipe.token = token;
-      run_worst_[me] = forces_run(me, team, true, &pipe);
+      run_worst_[me] = forces_run(me, team, true, &pipe, token);
       forces_done_.raise(me, token);
       mine = pipe.checks;
       next = pipe.next_moves;
@@ -221,22 +222,46 @@ void World::run_stages_of_step() {
         t_moved = omp_get_wtime();
       }
       if (build) return;
-      run_worst_[me] = forces_run(me, team, true);
+      run_worst_[me] = forces_run(me, team, true, nullptr, token);
       // No barrier: this thread's beads whose sums are complete (not in slots) are kicked at
       // once; those in slots wait for the slots' writers, the threads below (engine/RunFlags.hpp).
       // Neither kick writes a bead that a thread still in its force stage reads: a thread below
-      // reads only this run's beads whose first partner lies below the run, which are in slots.
+      // reads only this run's beads whose first partner lies below the run, which are in slots,
+      // and this run reads none of those after its head is summed.
       forces_done_.raise(me, token);
       if (me == 0) t_forces = omp_get_wtime();
       mine = integrate_velocities_run(me, team, next, KickBeads::SumsComplete);
       if (me == 0) t_kicked = omp_get_wtime();
     }
+    // The beads whose sums are in slots. Those of the run above's head are finished here, by the
+    // thread whose force stage wrote their slots last, as soon as it and the threads below are
+    // done and the run above has summed its own sides of them (heads_summed_): the run above
+    // then ends with its force stage, and no thread waits for another's sums of slots. (When
+    // its own run finished them, the upper thread waited for the lower one's force stage, then
+    // summed and kicked them while the lower one waited for it: 4-5 us a step on drum100's
+    // 2-thread step with the CPUs apart, 22 December.) A run's beads in slots beyond its head
+    // (only when every second side goes to slots) are its own, after the threads below. The
+    // head's beads are read by no thread once they are finished: the threads below are done,
+    // and the run above reads a head bead only for the head's own pairs and wall contacts.
     const double kicked = omp_get_wtime();
-    forces_done_.wait_below(me, token);
-    waited += omp_get_wtime() - kicked;
-    accumulate_run(me, team);
+    if (me + 1 < team) {
+      forces_done_.wait_below(me, token);
+      heads_summed_.wait_on(me + 1, token);
+      waited += omp_get_wtime() - kicked;
+      const auto [h0, h1] = run_head(me + 1, team);
+      mine.merge(finish_beads_in_slots(me, h0, h1, next));
+    }
+    {
+      const auto [first, last] = runs_.beads(me, team, beads_.size());
+      const std::size_t own0 = std::max(first, run_head(me, team).second), own1 = slots_end(me, first, last);
+      if (own0 < own1) {
+        const double t = omp_get_wtime();
+        forces_done_.wait_below(me, token);
+        waited += omp_get_wtime() - t;
+        mine.merge(finish_beads_in_slots(me, own0, own1, next));
+      }
+    }
     if (me == 0) t_accumulated = omp_get_wtime();
-    mine.merge(integrate_velocities_run(me, team, next, KickBeads::InSlots));
 #pragma omp critical(tumble_velocity_checks)
     checks.merge(mine);
     force_scratch_[me].step_wait = waited;
@@ -423,11 +448,11 @@ void World::prepare_force_stage(int threads) {
   sums_in_slots_.resize(beads_.size());
 }
 
-double World::forces_run(int me, int team, bool centres_copied, SweepPipeline* pipe) {
+double World::forces_run(int me, int team, bool centres_copied, SweepPipeline* pipe, std::uint64_t heads_token) {
   // The slot laws are chosen here, once per thread and step, so the loop has them inlined.
   return std::visit(
       [&](const auto& rolling, const auto& cohesion) {
-        return forces_run_with(rolling, cohesion, me, team, centres_copied, pipe);
+        return forces_run_with(rolling, cohesion, me, team, centres_copied, pipe, heads_token);
       },
       settings_.model.rolling, settings_.model.cohesion);
 }
@@ -479,7 +504,7 @@ std::vector<std::size_t> World::thread_run_firsts() const {
 
 template <class Rolling, class Cohesion>
 double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, int me, int team,
-                              bool centres_copied, SweepPipeline* pipe) {
+                              bool centres_copied, SweepPipeline* pipe, std::uint64_t heads_token) {
   // Each bead (thread me's run of blocks of beads) evaluates its own pairs (those where it is
   // the first bead, i < j) and its wall candidates, and sums them at once; the other side of
   // each pair is summed into the second bead as the sweep meets it, or, for a bead near a cut
@@ -546,10 +571,16 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   bool above_waited = false;
   VelocityChecks checks;
   LargestMoves next_moves;
+  const std::size_t head_end = run_head(me, team).second;
   if (pipe) {
-    const std::size_t head_end = first_block > 0 ? std::min(run_end, block_reach_[first_block - 1]) : run_begin;
     for (; drifted < head_end; ++drifted) drift(drifted);
     heads_drifted_.raise(me, pipe->token);
+  }
+  // Its head summed (heads_summed_): its own sides of its beads in slots, and the flags.
+  bool head_summed = heads_token == 0;
+  if (!head_summed && head_end <= run_begin) {
+    heads_summed_.raise(me, heads_token);
+    head_summed = true;
   }
   std::size_t fetched = first_block * kForceBlock;  // second beads' lines requested up to here
   for (std::size_t block = first_block; block < last_block; ++block) {
@@ -639,7 +670,12 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
     if (pipe)  // the closing kicks of the block's complete beads: no later pair reads them
       for (std::size_t i = i0; i < i1; ++i)
         if (!in_slots[i]) close(i, checks, next_moves);
+    if (!head_summed && i1 >= head_end) {
+      heads_summed_.raise(me, heads_token);
+      head_summed = true;
+    }
   }
+  if (!head_summed) heads_summed_.raise(me, heads_token);  // (a run of no blocks)
   if (pipe) {
     pipe->checks = checks;
     pipe->next_moves = next_moves;
@@ -649,6 +685,17 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
   scratch.slots_end = slots_end;
   add_run_seconds(me, omp_get_wtime() - run_start);
   return worst;
+}
+
+std::pair<std::size_t, std::size_t> World::run_head(int t, int team) const {
+  // Its beads that pairs of the runs below can reach: below the reach of the block before it.
+  const auto [first, last] = runs_.beads(t, team, beads_.size());
+  const std::size_t n = beads_.size();
+  if (!runs_.valid_for(n, team)) return {first, last};
+  const std::size_t first_block = runs_.blocks(t).first;
+  if (first_block == 0 || first == last) return {first, first};
+  if (block_reach_.size() != (n + kForceBlock - 1) / kForceBlock) return {first, last};  // (no reach known: all of it)
+  return {first, std::max(first, std::min(last, block_reach_[first_block - 1]))};
 }
 
 std::size_t World::slots_end(int me, std::size_t first, std::size_t last) const {
@@ -738,17 +785,29 @@ void World::accumulate_forces() {
 }
 
 void World::accumulate_run(int me, int team) {
+  const double start = omp_get_wtime();
+  const auto [first, run_last] = runs_.beads(me, team, beads_.size());
+  // (The beads summed from slots lie near the run's start, below slots_end: two threads' runs
+  // of the paper's bed hold 0 and 461 of 18,000 beads each, and the scan of the rest cost
+  // 19 us a step on the thread without any, in the path after the wait for the threads below.)
+  sum_slots(first, slots_end(me, first, run_last));
+  add_run_seconds(me, omp_get_wtime() - start);
+}
+
+VelocityChecks World::finish_beads_in_slots(int me, std::size_t first, std::size_t last, LargestMoves& next_moves) {
+  const double start = omp_get_wtime();
+  sum_slots(first, last);
+  const VelocityChecks checks = kick_beads(first, last, KickBeads::InSlots, next_moves);
+  add_run_seconds(me, omp_get_wtime() - start);
+  return checks;
+}
+
+void World::sum_slots(std::size_t first, std::size_t last) {
   // The beads whose second sides are in their slots (engine/SecondSideSink.hpp): the second
   // sides of their touching pairs in pair order, from zero (the sum the sweep forms for the
   // others), then their own force and gravity, as the sweep does.
   auto& b = beads_;
-  const double start = omp_get_wtime();
   const Eigen::Vector3d g = settings_.gravity_m_s2;
-  // (The beads summed from slots lie near the run's start, below slots_end: two threads' runs
-  // of the paper's bed hold 0 and 461 of 18,000 beads each, and the scan of the rest cost
-  // 19 us a step on the thread without any, in the path after the wait for the threads below.)
-  const auto [first, run_last] = runs_.beads(me, team, b.size());
-  const std::size_t last = slots_end(me, first, run_last);
   const int* second_start = pairs_.second_start.data();
   const int* slot_pair = pairs_.slot_pair.data();
   const std::uint8_t* touching = pairs_.touching.data();
@@ -765,7 +824,6 @@ void World::accumulate_run(int me, int team) {
     b.force[j] = (b.force[j] + f) + b.mass[j] * g;
     b.torque[j] = b.torque[j] + t;
   }
-  add_run_seconds(me, omp_get_wtime() - start);
 }
 
 void World::integrate_velocities() {
@@ -812,12 +870,17 @@ bool World::moves_measurable() const {
 }
 
 VelocityChecks World::integrate_velocities_run(int me, int team, LargestMoves& next_moves, KickBeads which) {
-  auto& b = beads_;
-  VelocityChecks checks;
   const double start = omp_get_wtime();
-  const auto [first, run_last] = runs_.beads(me, team, b.size());
+  const auto [first, run_last] = runs_.beads(me, team, beads_.size());
   // (Those summed from slots lie below slots_end, as in accumulate_run.)
   const std::size_t last = which == KickBeads::InSlots ? slots_end(me, first, run_last) : run_last;
+  const VelocityChecks checks = kick_beads(first, last, which, next_moves);
+  add_run_seconds(me, omp_get_wtime() - start);
+  return checks;
+}
+
+VelocityChecks World::kick_beads(std::size_t first, std::size_t last, KickBeads which, LargestMoves& next_moves) {
+  VelocityChecks checks;
   const ClosingKick kick = closing_kick();
   // Every bead, or those whose flag from the force stage just run is want (0: complete after
   // it, 1: summed from their slots); the force stage sized and set the flags for every bead.
@@ -828,7 +891,6 @@ VelocityChecks World::integrate_velocities_run(int me, int team, LargestMoves& n
     if (!every && in_slots[i] != want) continue;
     kick(i, checks, next_moves);
   }
-  add_run_seconds(me, omp_get_wtime() - start);
   return checks;
 }
 

@@ -207,20 +207,32 @@ class World {
     LargestMoves next_moves;     // ... and the next step's move check
   };
   // pipe: the pipelined sweep's drift and closing kick in the force stage (nullptr: neither).
-  double forces_run(int me, int team, bool centres_copied, SweepPipeline* pipe = nullptr);
+  // heads_token: the step's token for heads_summed_, raised once the run's head is summed (0:
+  // not raised, outside a step's region).
+  double forces_run(int me, int team, bool centres_copied, SweepPipeline* pipe = nullptr, std::uint64_t heads_token = 0);
   template <class Rolling, class Cohesion>
   double forces_run_with(const Rolling& rolling, const Cohesion& cohesion, int me, int team, bool centres_copied,
-                         SweepPipeline* pipe);
+                         SweepPipeline* pipe, std::uint64_t heads_token);
+  // Thread t's head: its run's first beads, those that pairs of the runs below can reach
+  // (below the reach of the block before the run; empty for the first run). Its beads in slots
+  // lie there when the second sides are summed in the sweep.
+  std::pair<std::size_t, std::size_t> run_head(int t, int team) const;
   // One past the farthest second bead of the pairs of blocks [0, block] (blocks of kForceBlock
   // beads; a prefix maximum, found once per list build): the drift must have reached it before
   // the force stage evaluates that block's pairs.
   void find_block_reach();
   void accumulate_run(int me, int team);
+  // The sums of beads [first, last) whose second sides are in their slots (the others skipped).
+  void sum_slots(std::size_t first, std::size_t last);
   // The closing kick of thread me's run: every bead, or those whose sums were complete after
   // the force stage (not in slots), or those summed from their slots (accumulate_run).
   enum class KickBeads { All, SumsComplete, InSlots };
   // next_moves: where the next step's move check goes (VerletKicks.hpp, ClosingKick).
   VelocityChecks integrate_velocities_run(int me, int team, LargestMoves& next_moves, KickBeads which = KickBeads::All);
+  VelocityChecks kick_beads(std::size_t first, std::size_t last, KickBeads which, LargestMoves& next_moves);
+  // Beads [first, last) in slots summed and kicked by thread me (its seconds): a run's own, or
+  // the run above's head (run_stages_of_step).
+  VelocityChecks finish_beads_in_slots(int me, std::size_t first, std::size_t last, LargestMoves& next_moves);
   ClosingKick closing_kick();  // for the beads' present state, lists and drum
   void adopt_next_moves(const LargestMoves& next);  // the team's, merged: next_moves_
   // Whether the beads' moves can be measured: the lists have build positions (and skins).
@@ -292,7 +304,8 @@ class World {
   std::size_t slots_end(int me, std::size_t first, std::size_t last) const;
   std::vector<ForceScratch> force_scratch_;
   // Adds a per-bead stage's seconds in thread me's run to what the next cut learns from (the
-  // drift, the force stage, the accumulation and the closing kick: every stage cut by runs_).
+  // drift, the force stage, the accumulation and the closing kick: every stage cut by runs_,
+  // and the run above's beads in slots that a step's region finishes on this thread).
   void add_run_seconds(int me, double seconds);
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
@@ -301,6 +314,7 @@ class World {
   std::vector<LargestMoves> run_next_moves_;  // ... and its beads' next move check
   RunFlags heads_drifted_;               // ... each thread's head drifted (SweepPipeline)
   RunFlags forces_done_;                 // ... each thread's force stage done, this step
+  RunFlags heads_summed_;                // ... each thread's own sides of its head's beads summed
   // ... the step's token for forces_done_: a count of its own, not step_, which a restored
   // state can set back (a flag left from a later step must never read as raised).
   std::uint64_t stage_token_ = 0;

@@ -1,5 +1,6 @@
 // The contact set found through Bullet equals a brute-force search at every step.
 #include "TestWorlds.hpp"
+#include "engine/CellGridPairFinder.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -128,6 +129,46 @@ TEST(PairFinders, CellGridAndBulletBroadphaseGiveIdenticalCandidateLists) {
   EXPECT_EQ(walls[0].pair, walls[1].pair);
   EXPECT_EQ(walls[0].triangles, walls[1].triangles);
   EXPECT_EQ(walls[0].triangle_start, walls[1].triangle_start);
+}
+
+// The pair scan's grid takes its directions from the bed (engine/CellGridPairFinder.hpp,
+// ScanLayout): its row along the shortest extent, its slowest direction along the longest,
+// the directions of the beads' memory order. On beds long along each axis in turn, and on 1
+// and 2 threads, the scan finds exactly the pairs of a brute-force search, in (i, j) order.
+TEST(PairFinders, TheCellGridFindsEveryPairWhicheverWayTheBedLies) {
+  const double extent[3][3] = {{0.04, 0.016, 0.006}, {0.006, 0.04, 0.016}, {0.016, 0.006, 0.04}};
+  for (int shape = 0; shape < 3; ++shape) {
+    std::mt19937_64 rng(40 + shape);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    BeadState b;
+    for (int i = 0; i < 1500; ++i) {
+      b.x.emplace_back(extent[shape][0] * u(rng), extent[shape][1] * u(rng), extent[shape][2] * u(rng));
+      b.radius.push_back(0.8e-3 + 0.4e-3 * (u(rng) + 0.5));
+    }
+    const double skin = 2e-4;
+    const CellLayout order(b.x, b.radius, skin);
+    const ScanLayout scan(order);
+    const int longest = shape == 0 ? 0 : shape == 1 ? 1 : 2, shortest = shape == 0 ? 2 : shape == 1 ? 0 : 1;
+    EXPECT_EQ(scan.axis[2], longest) << shape;
+    EXPECT_EQ(scan.axis[0], shortest) << shape;
+    EXPECT_EQ(order.order_axis[0], longest) << shape;
+    // Brute force with the skin: every pair within r_i + r_j + skin.
+    std::vector<std::pair<int, int>> expected;
+    for (std::size_t i = 0; i < b.size(); ++i)
+      for (std::size_t j = i + 1; j < b.size(); ++j) {
+        const double reach = b.radius[i] + b.radius[j] + skin;
+        if ((b.x[i] - b.x[j]).squaredNorm() < reach * reach) expected.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      }
+    ASSERT_GT(expected.size(), 1000u) << shape;
+    for (const int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      CellGridPairFinder grid;
+      std::vector<std::pair<int, int>> found;
+      grid.find(b.x, b.radius, skin, found);
+      EXPECT_EQ(found, expected) << "bed " << shape << ", " << threads << " threads";
+    }
+  }
+  omp_set_num_threads(2);
 }
 
 TEST(ContactSet, RotatingConvexBaffleContactsEqualExactDistanceAtEveryStep) {
