@@ -428,11 +428,12 @@ int run(BenchOptions o) {
           d.accumulate += after.accumulate - before.accumulate;
           d.observe += after.observe - before.observe;
           d.team_wait += after.team_wait - before.team_wait;
+          d.building += after.building - before.building;
           wall[key] += sec;
           pin.reset();
         }
-  std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe | skin mm | steps per build |\n", repeats);
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| scene | beads | threads | M particle-steps/s (median of %d) | runs | M per CPU-s | detect | forces | accumulate | integrate | observe | skin mm | steps per build | us per building step | building steps' share of the time |\n", repeats);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t b = 0; b < beds.size(); ++b)
     for (std::size_t c = 0; c < skins.size(); ++c)
       for (std::size_t team = 0; team < teams.size(); ++team) {
@@ -446,12 +447,13 @@ int run(BenchOptions o) {
         const StageTimes& d = stage_sum[key];
         const double tot = d.integrate + d.detect + d.forces + d.accumulate + d.observe;
         const double per_build = builds[key] > 0 ? static_cast<double>(repeats) * steps / builds[key] : 0.0;
-        std::printf("| %s | %zu | %s | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %s | %.1f |\n",
+        std::printf("| %s | %zu | %s | %.3f | %s | %.3f | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %.0f %% | %s | %.1f | %.1f | %.1f %% |\n",
                     beds[b].scene.name.c_str(), beds[b].sim->world().beads().size(), teams[team].label().c_str(),
                     median_of(rate[key]) / 1e6,
                     runs.c_str(), median_of(cpu_rate[key]) / 1e6, 100 * d.detect / tot, 100 * d.forces / tot,
                     100 * d.accumulate / tot, 100 * d.integrate / tot, 100 * d.observe / tot, skins[c].label.c_str(),
-                    per_build);
+                    per_build, builds[key] > 0 ? 1e6 * d.building / builds[key] : 0.0,
+                    wall[key] > 0 ? 100 * d.building / wall[key] : 0.0);
       }
   // The teams' waits (World::stage_times().team_wait): per step and thread, and as a share of
   // the team's thread-time.

@@ -280,6 +280,7 @@ void World::run_stages_of_step() {
     update_contacts_and_forces();
     accumulate_forces();
     integrate_velocities();
+    times_.building += omp_get_wtime() - t0;
     return;
   }
   const double t_end = omp_get_wtime();

@@ -77,6 +77,10 @@ struct StageTimes {  // s, wall clock, accumulated
   // lists (the drift's barrier, the slots' writers, the region's end), summed over the team; 0
   // on one thread. Inside the stages above, not beside them.
   double team_wait = 0;
+  // The steps that built lists, each whole (its drift, the build, its forces and kicks): also
+  // inside the stages above. On 2 threads these steps scale worse than the others (drum100:
+  // 1.33x against 1.68x with the CPUs apart, 22 December), so their share is shown apart.
+  double building = 0;
 };
 
 class World {

@@ -17,17 +17,17 @@ rows=$(grep -c '^| bench-drum100 | 2734 | 1 |' <<<"$out")
 grep -q "against bench-drum100: median of the rounds' ratios" <<<"$out" || fail "no table against the first bed"
 grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| 0\.3 \| [0-9.]+ \| 1\.000 \| 1\.000 1\.000 \|$' <<<"$out" ||
   fail "the first bed's own ratios are not 1 in both rounds"
-grep -Eq '\| 0\.5 \| [0-9.]+ \|$' <<<"$out" || fail "no row for the 0.5 mm skin with its steps per build"
+grep -Eq '\| 0\.5 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" || fail "no row for the 0.5 mm skin with its steps per build and its building steps"
 
 # Per-bead skins beside a uniform one, in the drum's frame and the lab's: one row each, labelled.
 out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --warmup-steps 5 \
   --skins-mm 0.3 --bead-skins 0.05,0.5,2 --bead-skin-frames drum,lab 2>&1) || fail "a uniform skin and per-bead skins: exit $?: $out"
 echo "$out"
-grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| per bead 0\.05-0\.5, 2 ms \| [0-9.]+ \|$' <<<"$out" ||
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| per bead 0\.05-0\.5, 2 ms \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" ||
   fail "no row for the per-bead skins in the drum's frame"
-grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| per bead 0\.05-0\.5, 2 ms, lab \| [0-9.]+ \|$' <<<"$out" ||
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| per bead 0\.05-0\.5, 2 ms, lab \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" ||
   fail "no row for the per-bead skins in the lab frame"
-grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| 0\.3 \| [0-9.]+ \|$' <<<"$out" || fail "no row for the uniform skin"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .* \| 0\.3 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" || fail "no row for the uniform skin"
 odd=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --bead-skins 0.05,0.5,2,0.1 2>&1)
 [ $? -ne 0 ] || fail "--bead-skins with 4 values should fail: $odd"
 low=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --bead-skins 0.5,0.05,2 2>&1)
@@ -39,7 +39,7 @@ out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 -
   --prefetch on,off 2>&1) || fail "--prefetch on,off: exit $?: $out"
 echo "$out"
 [ "$(grep -c '^| bench-drum100 | 2734 | 1 |' <<<"$out")" -eq 2 ] || fail "--prefetch on,off: expected 2 rows"
-grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, no prefetch \| [0-9.]+ \|$' <<<"$out" || fail "no row without the prefetch"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, no prefetch \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" || fail "no row without the prefetch"
 maybe=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --prefetch maybe 2>&1)
 [ $? -ne 0 ] || fail "--prefetch maybe should fail: $maybe"
 
@@ -47,7 +47,7 @@ maybe=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1
 out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --warmup-steps 5 \
   --second-sides sweep,slots 2>&1) || fail "--second-sides sweep,slots: exit $?: $out"
 [ "$(grep -c '^| bench-drum100 | 2734 | 1 |' <<<"$out")" -eq 2 ] || fail "--second-sides sweep,slots: expected 2 rows"
-grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, second sides in slots \| [0-9.]+ \|$' <<<"$out" ||
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, second sides in slots \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" ||
   fail "no row with the second sides in slots"
 bad=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --second-sides heap 2>&1)
 [ $? -ne 0 ] || fail "--second-sides heap should fail: $bad"
@@ -57,8 +57,8 @@ bad=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 -
 out=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --warmup-steps 5 \
   --reorders 1,0 2>&1) || fail "--reorders 1,0: exit $?: $out"
 [ "$(grep -c '^| bench-drum100 | 2734 | 1 |' <<<"$out")" -eq 2 ] || fail "--reorders 1,0: expected 2 rows"
-grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, sorted every 1 builds \| [0-9.]+ \|$' <<<"$out" || fail "no row sorted at every build"
-grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, never sorted \| [0-9.]+ \|$' <<<"$out" || fail "no row never sorted"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, sorted every 1 builds \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" || fail "no row sorted at every build"
+grep -Eq '^\| bench-drum100 \| 2734 \| 1 \| .*, never sorted \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ % \|$' <<<"$out" || fail "no row never sorted"
 bad=$("$bench" "$src/bench/drum100.yaml" --settle 0.005 --steps 10 --repeats 1 --threads 1 --reorders -1 2>&1)
 [ $? -ne 0 ] || fail "--reorders -1 should fail: $bad"
 

@@ -165,3 +165,33 @@ TEST(StepInOneRegion, TheTeamsWaitsAreCountedWithinItsThreadTime) {
   }
   omp_set_num_threads(2);
 }
+
+// The steps that build lists are timed whole and apart (StageTimes::building): a step adds to
+// it exactly when it builds the lists, and never more than its own wall time.
+TEST(StepInOneRegion, TheStepsThatBuildListsAreTimedApart) {
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    World w = drum_bed_world(3);
+    ASSERT_FALSE(w.step());  // (the first step's lists come before its stages)
+    int built = 0, plain = 0;
+    for (int s = 0; s < 300; ++s) {
+      const double before = w.stage_times().building;
+      const std::int64_t rebuilds = w.diagnostics().rebuilds;
+      const double t0 = omp_get_wtime();
+      ASSERT_FALSE(w.step());
+      const double wall = omp_get_wtime() - t0;
+      const double added = w.stage_times().building - before;
+      if (w.diagnostics().rebuilds > rebuilds) {
+        ++built;
+        EXPECT_GT(added, 0.0) << s;
+        EXPECT_LE(added, wall) << s;
+      } else {
+        ++plain;
+        EXPECT_EQ(added, 0.0) << s;
+      }
+    }
+    EXPECT_GT(built, 0) << threads << " threads";
+    EXPECT_GT(plain, built) << threads << " threads";
+  }
+  omp_set_num_threads(2);
+}
