@@ -171,8 +171,7 @@ void World::run_stages_of_step() {
   cut_thread_runs(threads);
   prepare_force_stage(threads);
   if (run_moves_.size() < static_cast<std::size_t>(threads)) run_moves_.resize(threads);
-  run_next_moves_.assign(static_cast<std::size_t>(threads), LargestMoves{});
-  run_worst_.assign(static_cast<std::size_t>(threads), 0.0);  // (a smaller team leaves the rest at 0)
+  if (step_results_.size() < static_cast<std::size_t>(threads)) step_results_.resize(threads);
   const bool predicted = next_moves_known_;
   const LargestMoves next_moves = next_moves_;
   move_kinematic_bodies();  // (forgets them: the time moves on)
@@ -183,7 +182,6 @@ void World::run_stages_of_step() {
     ++pipelined_steps_;
   }
   bool rebuild = false;
-  VelocityChecks checks;
   forces_done_.reserve(threads);
   heads_drifted_.reserve(threads);
   heads_summed_.reserve(threads);
@@ -192,13 +190,17 @@ void World::run_stages_of_step() {
   double t_moved = t_decided, t_forces = t_decided, t_kicked = t_decided, t_accumulated = t_decided;  // thread 0's clock, s (the move check in t_moved)
   int team_size = 1;  // (the team the region got)
   const auto stages = [&](int me, int team) {
-    double waited = 0;
+    // Its start, from the decision on this thread 0's clock: the region's fork, which reaches a
+    // thread late when the CPUs are apart (1.1-1.6 us against 0.4, drum100, 22 December). It
+    // counts for the cut, which so balances when the threads finish (ThreadRuns::learn).
+    if (team > 1) add_run_seconds(me, std::max(0.0, omp_get_wtime() - t_decided));
+    double waited = 0, worst = 0;
     VelocityChecks mine;
-    LargestMoves& next = run_next_moves_[me];
+    LargestMoves next;
     if (pipelined) {
       SweepPipeline pipe;
       pipe.token = token;
-      run_worst_[me] = forces_run(me, team, true, &pipe, token);
+      worst = forces_run(me, team, true, &pipe, token);
       forces_done_.raise(me, token);
       mine = pipe.checks;
       next = pipe.next_moves;
@@ -222,7 +224,7 @@ void World::run_stages_of_step() {
         t_moved = omp_get_wtime();
       }
       if (build) return;
-      run_worst_[me] = forces_run(me, team, true, nullptr, token);
+      worst = forces_run(me, team, true, nullptr, token);
       // No barrier: this thread's beads whose sums are complete (not in slots) are kicked at
       // once; those in slots wait for the slots' writers, the threads below (engine/RunFlags.hpp).
       // Neither kick writes a bead that a thread still in its force stage reads: a thread below
@@ -262,10 +264,13 @@ void World::run_stages_of_step() {
       }
     }
     if (me == 0) t_accumulated = omp_get_wtime();
-#pragma omp critical(tumble_velocity_checks)
-    checks.merge(mine);
-    force_scratch_[me].step_wait = waited;
-    force_scratch_[me].step_done = omp_get_wtime();
+    // Its results in its own lines, written once; thread 0 merges them after the region.
+    StepResult& result = step_results_[me];
+    result.next_moves = next;
+    result.worst = worst;
+    result.checks = mine;
+    result.wait = waited;
+    result.done = omp_get_wtime();
     if (me == 0) team_size = team;
   };
   if (threads == 1) {
@@ -286,11 +291,20 @@ void World::run_stages_of_step() {
   const double t_end = omp_get_wtime();
   if (team_size > 1)  // each thread's waits, and its wait for the last one at the region's end
     for (int t = 0; t < team_size; ++t)
-      times_.team_wait += force_scratch_[t].step_wait + std::max(0.0, t_end - force_scratch_[t].step_done);
-  last_max_overlap_ = *std::max_element(run_worst_.begin(), run_worst_.end());
-  adopt_checks(checks);
+      times_.team_wait += step_results_[t].wait + std::max(0.0, t_end - step_results_[t].done);
+  // The team's results merged in thread order (maxima, minima and "any": the same answer in any
+  // order).
+  double worst = 0;
+  VelocityChecks checks;
   LargestMoves next;
-  for (int t = 0; t < team_size; ++t) next.merge(run_next_moves_[t]);
+  for (int t = 0; t < team_size; ++t) {
+    const StepResult& r = step_results_[t];
+    worst = std::max(worst, r.worst);
+    checks.merge(r.checks);
+    next.merge(r.next_moves);
+  }
+  last_max_overlap_ = worst;
+  adopt_checks(checks);
   adopt_next_moves(next);
   // (The pipelined sweep's drift and closing kick count as its force stage.)
   times_.forces += t_forces - t_moved;

@@ -297,7 +297,6 @@ class World {
     std::vector<Eigen::Vector3d> wall_force, wall_torque;
     int wall_end[kForceBlock] = {};
     double seconds = 0;  // s, in its run's per-bead stages since the last cut of the runs
-    double step_wait = 0, step_done = 0;  // s: its waits in this step's region, and when it was done
     // Its last force stage's run of beads [run_first, run_last), and one past the last of them
     // whose sums are in slots (run_first if none): the stages that finish those beads scan no
     // further (slots_end()).
@@ -314,8 +313,16 @@ class World {
   ThreadRuns runs_;  // each thread's beads in every per-bead stage, cut once per list build
   std::vector<double> run_seconds_;  // cut_thread_runs()'s scratch
   std::vector<LargestMoves> run_moves_;  // run_stages_of_step(): each thread's two largest moves
-  std::vector<double> run_worst_;        // ... and its largest overlap ratio
-  std::vector<LargestMoves> run_next_moves_;  // ... and its beads' next move check
+  // ... and each thread's results of a step's region, in lines of its own (thread 0 reads them
+  // after the region: in one place, where four, a lock and the region's start moved between the
+  // CPUs each step). Each is written whole by its thread at the end of its stages.
+  struct alignas(64) StepResult {
+    LargestMoves next_moves;  // its beads' next move check
+    double worst = 0;         // its largest overlap ratio
+    VelocityChecks checks;    // its closing kicks'
+    double wait = 0, done = 0;  // s: its waits in the region, and when it was done
+  };
+  std::vector<StepResult> step_results_;
   RunFlags heads_drifted_;               // ... each thread's head drifted (SweepPipeline)
   RunFlags forces_done_;                 // ... each thread's force stage done, this step
   RunFlags heads_summed_;                // ... each thread's own sides of its head's beads summed
