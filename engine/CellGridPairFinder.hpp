@@ -1,6 +1,6 @@
 #pragma once
 // A second bead-bead pair finder, for speed: a cell grid (cells of the cutoff = largest
-// diameter + skin in y and z, a quarter of it in x) built by counting sort, scanned over the
+// diameter + skin, a quarter of it along the bed's shortest extent) built by counting sort, scanned over the
 // neighbour rows that come after a bead's own in cell order (each pair tested once; each row one
 // contiguous run of a cell-ordered struct-of-arrays copy, kLanes partners per test). It returns exactly the
 // pairs the Bullet broadphase path returns (i < j, gap below the skin, sorted), shown by
@@ -13,9 +13,9 @@
 
 namespace tumble {
 
-// The grid's cells over the beads' bounding box: the cutoff (largest diameter + skin) in y and
-// z, kSplit times finer in x. Cell ids run x fastest, then y, then z, so a row of neighbour
-// cells is one contiguous run of cell order whatever its cells' width.
+// Cells over the beads' bounding box: the cutoff (largest diameter + skin) in y and z, kSplit
+// times finer in x (coord), and the beads' memory order over cells of the cutoff in every
+// direction (order_cell). The pair scan numbers its own cells from it (ScanLayout).
 struct CellLayout {
   static constexpr int kSplit = 4;
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();  // the beads' box, m
@@ -24,11 +24,9 @@ struct CellLayout {
   double cutoff = 0;           // m
 
   CellLayout(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius, double skin);
-  long long cells() const { return static_cast<long long>(dim[0]) * dim[1] * dim[2]; }
   int coord(const Eigen::Vector3d& p, int k) const {
     return std::min(dim[k] - 1, static_cast<int>((p[k] - lo[k]) / cell[k]));
   }
-  int id(const Eigen::Vector3d& p) const { return (coord(p, 2) * dim[1] + coord(p, 1)) * dim[0] + coord(p, 0); }
 
   // The beads' memory order (CellGridPairFinder::cell_order): cells of the cutoff in every
   // direction, numbered with the bed's longest extent slowest and its shortest fastest
@@ -48,7 +46,9 @@ struct CellLayout {
 };
 
 // The pair scan's grid (CellGridPairFinder::find): cells of the cutoff in two directions and
-// kSplit times finer along the row, numbered row fastest. Its directions take their roles from
+// kSplit times finer along the row, numbered row fastest, then the middle direction, then the
+// slowest, so that a row of neighbour cells is one contiguous run of cell order whatever its
+// cells' width. Its directions take their roles from
 // the bed: the row along its shortest extent, the slowest along its longest, so that cell order
 // follows the beads' memory order (CellLayout::order_cell) and a thread's static run of the
 // scan holds the beads of its own run of memory. (With the row along x whatever the bed,
