@@ -591,12 +591,9 @@ double World::forces_run_with(const Rolling& rolling, const Cohesion& cohesion, 
     for (; drifted < head_end; ++drifted) drift(drifted);
     heads_drifted_.raise(me, pipe->token);
   }
-  // Its head summed (heads_summed_): its own sides of its beads in slots, and the flags.
+  // Its head summed (heads_summed_): its own sides of its beads in slots, and the flags; raised
+  // after the block that ends the head (the first block when the head is empty).
   bool head_summed = heads_token == 0;
-  if (!head_summed && head_end <= run_begin) {
-    heads_summed_.raise(me, heads_token);
-    head_summed = true;
-  }
   std::size_t fetched = first_block * kForceBlock;  // second beads' lines requested up to here
   for (std::size_t block = first_block; block < last_block; ++block) {
     const std::size_t i0 = block * kForceBlock, i1 = std::min(n, i0 + kForceBlock);
@@ -886,9 +883,7 @@ bool World::moves_measurable() const {
 
 VelocityChecks World::integrate_velocities_run(int me, int team, LargestMoves& next_moves, KickBeads which) {
   const double start = omp_get_wtime();
-  const auto [first, run_last] = runs_.beads(me, team, beads_.size());
-  // (Those summed from slots lie below slots_end, as in accumulate_run.)
-  const std::size_t last = which == KickBeads::InSlots ? slots_end(me, first, run_last) : run_last;
+  const auto [first, last] = runs_.beads(me, team, beads_.size());
   const VelocityChecks checks = kick_beads(first, last, which, next_moves);
   add_run_seconds(me, omp_get_wtime() - start);
   return checks;

@@ -228,8 +228,9 @@ class World {
   void accumulate_run(int me, int team);
   // The sums of beads [first, last) whose second sides are in their slots (the others skipped).
   void sum_slots(std::size_t first, std::size_t last);
-  // The closing kick of thread me's run: every bead, or those whose sums were complete after
-  // the force stage (not in slots), or those summed from their slots (accumulate_run).
+  // The closing kick of thread me's run (integrate_velocities_run: every bead, or those whose
+  // sums were complete after the force stage) or of beads [first, last) (kick_beads: also those
+  // summed from their slots, finish_beads_in_slots).
   enum class KickBeads { All, SumsComplete, InSlots };
   // next_moves: where the next step's move check goes (VerletKicks.hpp, ClosingKick).
   VelocityChecks integrate_velocities_run(int me, int team, LargestMoves& next_moves, KickBeads which = KickBeads::All);
