@@ -15,8 +15,11 @@
 // are in flight at once): a row is the cost per line of a pass, not one line's latency. Each
 // pass runs over the lines in order (the hardware's prefetchers follow it) and in a scattered
 // order (a fixed shuffle, like the sweep's gathers of partners).
+// Then the time each CPU does not run (bench/CpuGaps.hpp): each CPU alone, then both at once,
+// the share of a spinning thread's time lost in gaps longer than 2 us, their rate and mean.
 // A benchmark: it reports, never asserts.
 #include "bench/CpuAffinity.hpp"
+#include "bench/CpuGaps.hpp"
 #include "bench/LineRoundTrip.hpp"
 #include "bench/Median.hpp"
 
@@ -40,7 +43,10 @@ struct LineOptions {
   int lines = 256;        // lines in the buffer (about the cut of drum100's runs: a few hundred)
   int handoffs = 20000;   // passes per measurement
   std::vector<int> cpus;  // the two CPUs (default: the first two the process may use)
+  double gap_seconds = 1;  // s, each of the three gap counts (0: none)
 };
+
+constexpr double kGapThreshold = 2e-6;  // s: a step between two clock reads longer than this is a gap
 
 using tumble::in_turn;
 using tumble::median_of;
@@ -133,6 +139,9 @@ int main(int argc, char** argv) {
   app.add_option("--lines", o.lines, "lines in the handed buffer (64 bytes each)")->check(CLI::Range(1, 1 << 20));
   app.add_option("--handoffs", o.handoffs, "passes per measurement (the median is reported)")
       ->check(CLI::Range(1, 10000000));
+  app.add_option("--gap-seconds", o.gap_seconds,
+                 "seconds of each count of the gaps in a CPU's time (each CPU alone, then both at once; 0: none)")
+      ->check(CLI::Range(0.0, 600.0));
   app.add_option("--cpus", o.cpus, "the two CPUs, e.g. 0,1 (default: the first two this process may use)")
       ->delimiter(',')
       ->expected(2);
@@ -161,6 +170,23 @@ int main(int argc, char** argv) {
     std::printf("| write, own lines, per line | %.2f | %.2f |\n", ordered.write_own, scattered.write_own);
     std::printf("| write, lines the other CPU read, per line | %.2f | %.2f |\n", ordered.write_shared,
                 scattered.write_shared);
+    if (o.gap_seconds > 0) {
+      const tumble::CpuGaps alone_a = tumble::cpu_gaps({o.cpus[0]}, o.gap_seconds, kGapThreshold)[0];
+      const tumble::CpuGaps alone_b = tumble::cpu_gaps({o.cpus[1]}, o.gap_seconds, kGapThreshold)[0];
+      const std::vector<tumble::CpuGaps> both = tumble::cpu_gaps(o.cpus, o.gap_seconds, kGapThreshold);
+      std::printf("\n# Time a spinning thread held to a CPU does not run: gaps over %.0f us between clock reads, "
+                  "%g s a count\n",
+                  1e6 * kGapThreshold, o.gap_seconds);
+      std::printf("| CPU | counted | share of the time lost, %% | gaps per second | mean gap, us |\n|---|---|---|---|---|\n");
+      const auto row = [](int cpu, const char* when, const tumble::CpuGaps& g) {
+        std::printf("| %d | %s | %.2f | %.0f | %.1f |\n", cpu, when, 100 * g.lost_share(), g.per_second(),
+                    g.mean_gap_us());
+      };
+      row(o.cpus[0], "alone", alone_a);
+      row(o.cpus[1], "alone", alone_b);
+      row(o.cpus[0], "both at once", both[0]);
+      row(o.cpus[1], "both at once", both[1]);
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_lines: --cpus: %s\n", e.what());
