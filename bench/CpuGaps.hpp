@@ -4,8 +4,8 @@
 //
 // Why: a team that meets once a step waits, at each meeting, for whichever thread was
 // interrupted since the last one, so a two-thread step loses both CPUs' gaps where one thread
-// loses its own. On the development VM (22 December) each virtual CPU lost 2.3-2.8 % of its time
-// in gaps of 10-17 us on average, some 1,300-2,600 a second, alone or with the other CPU busy;
+// loses its own. On the development VM (22 December) each virtual CPU lost 2.1-3.2 % of its time
+// in gaps of 12-21 us on average, some 1,300-2,500 a second, alone or with the other CPU busy;
 // that alone holds a team of two that meets every step to about 1.95x, whatever the engine does
 // (docs/performance.md, "Where the two-thread step waits").
 #include "bench/CpuAffinity.hpp"
