@@ -96,7 +96,10 @@ median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {if (NR%2)
 beads=$(awk -v col=3 -f bench/rates_rows.awk $logs/tumble-c${corelist[0]}-r1.txt | tail -1)
 tset=$(grep -h '^# ' $logs/tumble-c${corelist[0]}-r1.txt | head -1)
 lset=$(grep -h '^SETTLED' $logs/liggghts-c${corelist[0]}-r1.log | head -1)
-res=bench/peers/results/$scene-$(date +%Y-%m-%d)${skin_mm:+-skin$skin_mm}.md
+# One file per run: a second run on the same day gets -run2, -run3, ... (it used to overwrite the first).
+res_base=bench/peers/results/$scene-$(date +%Y-%m-%d)${skin_mm:+-skin$skin_mm}
+res=$res_base.md
+for k in $(seq 2 99); do [ -e "$res" ] || break; res=$res_base-run$k.md; done
 {
   echo "### $scene: Tumble vs LIGGGHTS $ligver, $beads beads, $steps rotating steps, $runs runs each (A B A B), $(date -u +'%Y-%m-%d %H:%M UTC')"
   echo
