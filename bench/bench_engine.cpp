@@ -23,6 +23,7 @@
 #include "bench/CutTraffic.hpp"
 #include "bench/LineRoundTrip.hpp"
 #include "bench/Median.hpp"
+#include "bench/SceneOverrides.hpp"
 #include "engine/OpenMpRuntime.hpp"
 #include "scenes/SceneReader.hpp"
 #include "scenes/Simulation.hpp"
@@ -195,16 +196,17 @@ namespace {
 int set_up(const BenchOptions& o, const std::string& file, Bed& bed) {
   bed.scene = read_scene(file);
   Scene& scene = bed.scene;
-  if (o.settle_max_s >= 0) {
-    scene.settling.max_time_s = o.settle_max_s;
-    scene.settling.min_time_s = std::min(scene.settling.min_time_s, o.settle_max_s);
-  }
+  override_settling(scene, o.settle_max_s);
   if (o.reorder >= 0) scene.reorder_every_rebuilds = o.reorder;
   if (o.rayleigh_fraction > 0) scene.time_step.rayleigh_fraction = o.rayleigh_fraction;
   if (o.skin_mm > 0) scene.skin_m = 1e-3 * o.skin_mm;
   const auto t0 = std::chrono::steady_clock::now();
   bed.rss_before = resident_mib();
-  bed.sim = std::make_unique<Simulation>(scene, o.threads.back());
+  // Built with threads 0, so that each measurement's omp_set_num_threads decides its team (a
+  // world built with a count of its own keeps it, whichever thread steps it); it settles on the
+  // largest team.
+  omp_set_num_threads(o.threads.back());
+  bed.sim = std::make_unique<Simulation>(scene, 0);
   bed.rss_built = resident_mib();
   bed.peak_built = peak_mib();
   const auto settled = bed.sim->settle();
@@ -314,16 +316,8 @@ int run(BenchOptions o) {
   if (o.bead_skins.size() % 3 != 0) throw std::invalid_argument("--bead-skins: give MIN_MM,MAX_MM,LOOKAHEAD_MS triples");
   std::vector<PerBeadSkinSettings> per_bead;
   for (std::size_t k = 0; k < o.bead_skins.size(); k += 3)
-    for (const std::string& frame : o.bead_skin_frames) {
-      PerBeadSkinSettings p;
-      p.enabled = true;
-      p.min_m = 1e-3 * o.bead_skins[k];
-      p.max_m = 1e-3 * o.bead_skins[k + 1];
-      p.lookahead_s = 1e-3 * o.bead_skins[k + 2];
-      p.drum_frame = frame == "drum";
-      validate(p);
-      per_bead.push_back(p);
-    }
+    for (const std::string& frame : o.bead_skin_frames)
+      per_bead.push_back(per_bead_skins(o.bead_skins[k], o.bead_skins[k + 1], o.bead_skins[k + 2], frame == "drum"));
   std::vector<Bed> beds(scene_files.size());
   for (std::size_t b = 0; b < beds.size(); ++b)
     if (const int failed = set_up(o, scene_files[b], beds[b])) return failed;

@@ -52,10 +52,17 @@ World::World(const WorldSettings& settings, std::vector<Material> materials, Pai
       c = with_stiffness_ratios(c);
     }
   pairs_.keeps_rolling_spring = keeps_rolling_spring_of(settings_.model.rolling);
-  if (settings_.threads > 0) omp_set_num_threads(settings_.threads);
+  use_own_thread_count();
 }
 
 World::~World() = default;
+
+void World::use_own_thread_count() const {
+  // (The team size is the calling thread's own setting in OpenMP, so a world stepped from
+  // another thread than the one that built it would otherwise take that thread's.)
+  if (settings_.threads > 0 && omp_get_max_threads() != settings_.threads) omp_set_num_threads(settings_.threads);
+}
+
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
@@ -134,6 +141,7 @@ void World::set_drum_motion(const DrumMotion& motion) {
 }
 
 StepProblem World::step() {
+  use_own_thread_count();
   if (step_ == 0 && time_ == 0) {
     // F(0) for the first half kick.
     detect();
@@ -350,6 +358,7 @@ void World::adopt_moves(const LargestMoves& moves) {
 }
 
 void World::integrate_positions() {
+  use_own_thread_count();
   next_moves_known_ = false;  // (the next move check no longer holds)
   const double t0 = omp_get_wtime();
   cut_thread_runs(omp_get_max_threads());
@@ -394,6 +403,7 @@ bool World::skin_used_up(const LargestMoves* known) const {
 }
 
 void World::detect() {
+  use_own_thread_count();
   const double t0 = omp_get_wtime();
   const bool rebuild = rebuild_needed_ || skin_used_up();
   moves_known_ = false;  // only the detect() right after integrate_positions() may use it
@@ -415,10 +425,12 @@ void World::detect() {
 }
 
 std::vector<int> World::cell_order() const {
+  use_own_thread_count();
   return CellGridPairFinder::cell_order(beads_.x, beads_.radius, settings_.finder.skin_m);
 }
 
 void World::reorder_beads(const std::vector<int>& order) {
+  use_own_thread_count();
   next_moves_known_ = false;  // (the next move check no longer holds)
   if (order.size() != beads_.size()) throw std::invalid_argument("reorder_beads: order has the wrong size");
   std::vector<int> map(order.size(), -1);  // old index -> new index
@@ -445,6 +457,7 @@ void World::adopt_found_lists() {
 }
 
 void World::update_contacts_and_forces() {
+  use_own_thread_count();
   next_moves_known_ = false;  // (the next move check no longer holds)
   const double t0 = omp_get_wtime();
   const int threads = omp_get_max_threads();
@@ -788,6 +801,7 @@ double World::queue_wall_contacts(const Eigen::Vector3d& wall_spin, std::size_t 
 }
 
 void World::accumulate_forces() {
+  use_own_thread_count();
   next_moves_known_ = false;  // (the next move check no longer holds)
   const double t0 = omp_get_wtime();
   cut_thread_runs(omp_get_max_threads());
@@ -839,6 +853,7 @@ void World::sum_slots(std::size_t first, std::size_t last) {
 }
 
 void World::integrate_velocities() {
+  use_own_thread_count();
   const double t0 = omp_get_wtime();
   cut_thread_runs(omp_get_max_threads());
   VelocityChecks checks;
@@ -914,6 +929,7 @@ bool World::outside_drum(const Eigen::Vector3d& x, double radius) const {
 }
 
 StepProblem World::observe() {
+  use_own_thread_count();
   const double t0 = omp_get_wtime();
   StepProblem problem;
   const auto& b = beads_;

@@ -96,6 +96,12 @@ class World {
 
   // Advances one step; returns a problem if the state became invalid (the state is then
   // that of the failing step; callers keep the last good snapshot).
+  //
+  // Threads: a World built with WorldSettings::threads > 0 runs every stage on that many,
+  // whichever thread calls it (step() and the stages set the calling thread's OpenMP team size
+  // to it first). So a driver may step several worlds at once, each from a thread of its own,
+  // and each keeps the count it was built with. With threads = 0 the caller's OpenMP setting
+  // (omp_set_num_threads, OMP_NUM_THREADS) decides, as the benchmarks and tests use it.
   StepProblem step();
 
   // The stages, in order (see the top of this file).
@@ -189,6 +195,8 @@ class World {
   void adopt_found_lists();
   // The stages of one step (step()): in one parallel region unless the step builds its lists.
   void run_stages_of_step();
+  // The calling thread's OpenMP team size set to settings_.threads when that is > 0 (step()).
+  void use_own_thread_count() const;
   // Each per-bead stage as run by thread me of a team of team threads (its run of beads,
   // runs_); the stage functions above call them in a region of their own, run_stages_of_step()
   // in one region for the whole step.

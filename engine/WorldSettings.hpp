@@ -27,7 +27,8 @@ struct WorldSettings {
   Containment containment;
   double max_overlap_ratio = 0.05;  // 1: an overlap above this fraction of the smaller
                                     // bead's diameter stops the run
-  int threads = 0;                  // OpenMP threads; 0 = OpenMP's default
+  int threads = 0;                  // OpenMP threads, kept whichever thread steps the world
+                                    // (World::step); 0 = the calling thread's OpenMP setting
   int reorder_every_rebuilds = 50;  // beads are sorted by grid cell (memory locality) at every
                                     // this many list builds; 0 = never
   bool prefetch_partners = true;    // the force stage requests its second beads' cache lines a

@@ -33,6 +33,7 @@ WorldState World::export_state() const {
 }
 
 void World::import_state(const WorldState& s) {
+  use_own_thread_count();
   next_moves_known_ = false;  // (the next move check no longer holds)
   const std::size_t n = s.beads.size();
   for (const auto& [i, j] : s.pairs)

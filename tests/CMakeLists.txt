@@ -22,6 +22,11 @@ add_test(NAME BenchEngine.SeveralBedsInTurnWithTwoSkinsAndABadScene
          COMMAND bash ${PROJECT_SOURCE_DIR}/bench/tests/bench_engine_smoke.sh $<TARGET_FILE:bench_engine> ${PROJECT_SOURCE_DIR})
 set_tests_properties(BenchEngine.SeveralBedsInTurnWithTwoSkinsAndABadScene PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)
 
+# bench_cases prints its table of cases at once against a team, and refuses bad input; never a speed.
+add_test(NAME BenchCases.PrintsItsTableAndRefusesBadInput
+         COMMAND bash ${PROJECT_SOURCE_DIR}/bench/tests/bench_cases_smoke.sh $<TARGET_FILE:bench_cases> ${PROJECT_SOURCE_DIR})
+set_tests_properties(BenchCases.PrintsItsTableAndRefusesBadInput PROPERTIES TIMEOUT 300)
+
 # bench_sync prints its table of OpenMP costs and refuses a bad team size; never a speed.
 add_test(NAME BenchSync.PrintsItsTableAndRefusesABadTeam
          COMMAND bash ${PROJECT_SOURCE_DIR}/bench/tests/bench_sync_smoke.sh $<TARGET_FILE:bench_sync>)
