@@ -63,12 +63,6 @@ std::vector<std::string> start_or_resume(const std::string& scene, const std::st
   return {TUMBLE_BINARY, "run", scene, "--out", out};
 }
 
-std::string final_snapshot(const std::string& out) {
-  std::string last;
-  for (const auto& e : fs::directory_iterator(fs::path(out) / "snapshots")) last = std::max(last, e.path().string());
-  return last;
-}
-
 }  // namespace
 
 TEST(CheckpointKill, TwentyFourRandomKillsThenResumeEqualsUninterruptedRun) {

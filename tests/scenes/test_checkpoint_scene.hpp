@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -46,6 +47,14 @@ inline std::string fresh_dir(const std::string& name) { return scratch_dir("tumb
 inline std::string write_text(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
   return path;
+}
+
+// The last snapshot file of a run folder (snapshots/snap_NNNNNN.txt, by name).
+inline std::string final_snapshot(const std::string& out) {
+  std::string last;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(out) / "snapshots"))
+    last = std::max(last, e.path().string());
+  return last;
 }
 
 inline std::string read_bytes(const std::string& path) {
