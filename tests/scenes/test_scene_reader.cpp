@@ -217,3 +217,34 @@ TEST(SceneReader, EveryBenchmarkSceneFileReads) {
   }
   EXPECT_GE(read, 9u);  // bench/*.yaml and bench/scaling/*.yaml
 }
+
+// The paper's run shipped as a user scene (scenes/paper-bisize-8-0B.yaml, the end-to-end run of
+// docs/physics-checks.md) describes the same bed as the benchmark scene whose revolution the
+// projection of docs/performance.md times: a change to one without the other fails here.
+TEST(SceneReader, ThePaperRunSceneIsTheBenchmarkBed) {
+  const std::filesystem::path root(TUMBLE_SOURCE_DIR);
+  const Scene run = read_scene((root / "scenes" / "paper-bisize-8-0B.yaml").string());
+  const Scene bench = read_scene((root / "bench" / "paper-bisize-8-0B.yaml").string());
+  EXPECT_EQ(run.fill.counts, bench.fill.counts);
+  EXPECT_EQ(run.fill.counts, (std::vector<std::int64_t>{27905, 8183}));  // Table 1: 2 mm, 3 mm
+  ASSERT_EQ(run.classes.size(), bench.classes.size());
+  for (std::size_t c = 0; c < run.classes.size(); ++c) {
+    EXPECT_EQ(run.classes[c].diameter_m, bench.classes[c].diameter_m);
+    EXPECT_EQ(run.classes[c].material, bench.classes[c].material);
+  }
+  EXPECT_EQ(run.drum.inner_diameter_m, bench.drum.inner_diameter_m);
+  EXPECT_EQ(run.drum.depth_m, bench.drum.depth_m);
+  EXPECT_EQ(run.drum.baffles, 0);
+  EXPECT_EQ(run.drum.materials.front, "glass");
+  EXPECT_EQ(run.drum.materials.rear, "steel");
+  EXPECT_EQ(run.rotation.speed_rpm, bench.rotation.speed_rpm);
+  EXPECT_EQ(run.time_step.rayleigh_fraction, bench.time_step.rayleigh_fraction);
+  EXPECT_EQ(run.duration.seconds, bench.duration.seconds);
+  EXPECT_EQ(run.duration.seconds, std::optional<double>(120.0));  // Table 5: after 2 minutes
+  EXPECT_EQ(run.per_bead_skin.min_m, bench.per_bead_skin.min_m);
+  EXPECT_EQ(run.per_bead_skin.max_m, bench.per_bead_skin.max_m);
+  EXPECT_EQ(run.settling.min_time_s, bench.settling.min_time_s);
+  EXPECT_EQ(run.settling.max_time_s, bench.settling.max_time_s);
+  EXPECT_EQ(run.seed, bench.seed);
+  EXPECT_EQ(run.fill.initial, InitialState::Mixed);  // the paper's simulations start mixed
+}
