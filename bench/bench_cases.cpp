@@ -70,6 +70,25 @@ std::unique_ptr<Simulation> ready_case(const Scene& scene, int threads, int warm
   return sim;
 }
 
+// Calls fn(c) for c = 0..k-1, each from a std::thread of its own, and waits for all; then throws
+// the first error any of them threw.
+template <class Fn>
+void each_on_own_thread(int k, Fn&& fn) {
+  std::vector<std::thread> threads;
+  std::vector<std::string> errors(static_cast<std::size_t>(k));
+  for (int c = 0; c < k; ++c)
+    threads.emplace_back([&, c] {
+      try {
+        fn(c);
+      } catch (const std::exception& e) {
+        errors[c] = e.what();
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) throw std::runtime_error(e);
+}
+
 // The idle threads of the OpenMP runtime spin a while after a team's last region (libomp:
 // 200 ms); the next measurement waits them out so that none shares a CPU with it.
 void let_idle_threads_sleep() { std::this_thread::sleep_for(std::chrono::milliseconds(300)); }
@@ -91,21 +110,7 @@ int run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<Simulation> team = ready_case(scene, k, o.warmup_steps, o.per_bead);
   std::vector<std::unique_ptr<Simulation>> cases(static_cast<std::size_t>(k));
-  {
-    std::vector<std::thread> setting_up;
-    std::vector<std::string> errors(static_cast<std::size_t>(k));
-    for (int c = 0; c < k; ++c)
-      setting_up.emplace_back([&, c] {
-        try {
-          cases[c] = ready_case(scene, 1, o.warmup_steps, o.per_bead);
-        } catch (const std::exception& e) {
-          errors[c] = e.what();
-        }
-      });
-    for (std::thread& t : setting_up) t.join();
-    for (const std::string& e : errors)
-      if (!e.empty()) throw std::runtime_error(e);
-  }
+  each_on_own_thread(k, [&](int c) { cases[c] = ready_case(scene, 1, o.warmup_steps, o.per_bead); });
   const double n = static_cast<double>(team->world().beads().size());
   std::printf("# %s: %.0f beads, dt %.4g s, %d cases, set up in %.1f s wall (the %d one-thread cases at once); skins: %s\n",
               scene.name.c_str(), n, team->world().settings().time_step_s, k, seconds_since(t0), k,
@@ -124,21 +129,9 @@ int run(const Options& o) {
     alone.push_back(n * o.steps / seconds_since(a));
 
     let_idle_threads_sleep();
-    std::vector<std::thread> stepping;
-    std::vector<std::string> errors(static_cast<std::size_t>(k));
     a = std::chrono::steady_clock::now();
-    for (int c = 0; c < k; ++c)
-      stepping.emplace_back([&, c] {
-        try {
-          run_steps(cases[c]->world(), o.steps, scene.name + ": case " + std::to_string(c));
-        } catch (const std::exception& e) {
-          errors[c] = e.what();
-        }
-      });
-    for (std::thread& t : stepping) t.join();
+    each_on_own_thread(k, [&](int c) { run_steps(cases[c]->world(), o.steps, scene.name + ": case " + std::to_string(c)); });
     const double sec = seconds_since(a);
-    for (const std::string& e : errors)
-      if (!e.empty()) throw std::runtime_error(e);
     at_once.push_back(k * n * o.steps / sec);
     against_team.push_back(at_once.back() / on_team.back());
     against_alone.push_back(at_once.back() / (k * alone.back()));

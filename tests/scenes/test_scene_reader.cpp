@@ -248,3 +248,32 @@ TEST(SceneReader, ThePaperRunSceneIsTheBenchmarkBed) {
   EXPECT_EQ(run.seed, bench.seed);
   EXPECT_EQ(run.fill.initial, InitialState::Mixed);  // the paper's simulations start mixed
 }
+
+// The mini twins of the rear-panel test (bench/mini/, docs/physics-checks.md) differ only in the
+// rear panel's material: the paper's steel against glass, as the front.
+TEST(SceneReader, TheMiniTwinsDifferOnlyInTheRearPanel) {
+  const std::filesystem::path mini = std::filesystem::path(TUMBLE_SOURCE_DIR) / "bench" / "mini";
+  const Scene steel = read_scene((mini / "paper8-0B-mini.yaml").string());
+  const Scene glass = read_scene((mini / "paper8-0B-mini-rear-glass.yaml").string());
+  EXPECT_EQ(steel.drum.materials.rear, "steel");
+  EXPECT_EQ(glass.drum.materials.rear, "glass");
+  EXPECT_EQ(steel.drum.materials.front, "glass");
+  EXPECT_EQ(steel.drum.materials.front, glass.drum.materials.front);
+  EXPECT_EQ(steel.drum.materials.shell, glass.drum.materials.shell);
+  EXPECT_EQ(steel.drum.inner_diameter_m, glass.drum.inner_diameter_m);
+  EXPECT_EQ(steel.drum.depth_m, glass.drum.depth_m);
+  EXPECT_EQ(steel.drum.depth_m, 0.042);  // the paper's depth
+  ASSERT_EQ(steel.classes.size(), glass.classes.size());
+  for (std::size_t c = 0; c < steel.classes.size(); ++c) {
+    EXPECT_EQ(steel.classes[c].diameter_m, glass.classes[c].diameter_m);
+    EXPECT_EQ(steel.classes[c].material, glass.classes[c].material);
+  }
+  EXPECT_EQ(steel.fill.ratio, glass.fill.ratio);
+  EXPECT_EQ(steel.fill.packing, glass.fill.packing);
+  EXPECT_EQ(steel.rotation.speed_rpm, glass.rotation.speed_rpm);
+  EXPECT_EQ(steel.time_step.rayleigh_fraction, glass.time_step.rayleigh_fraction);
+  EXPECT_EQ(steel.duration.seconds, glass.duration.seconds);
+  EXPECT_EQ(steel.settling.max_time_s, glass.settling.max_time_s);
+  EXPECT_EQ(steel.per_bead_skin.max_m, glass.per_bead_skin.max_m);
+  EXPECT_EQ(steel.seed, glass.seed);
+}
